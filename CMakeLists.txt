@@ -21,6 +21,10 @@ include(cmake/WaltersHelpers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
+# LAPACK kernels (dgees, dgeev, dgesdd, dtrsyl, ...) through LAPACKE; on Debian the
+# pkg-config file also brings the optimised LAPACK/BLAS (OpenBLAS) it resolves to.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 
 add_subdirectory(reference)
 
@@ -37,6 +41,10 @@ if(WALTERS_BUILD_TESTS)
   find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
   add_subdirectory(tests)
   add_subdirectory(derivations)
+endif()
+
+if(WALTERS_BUILD_BENCHMARKS)
+  add_subdirectory(tests/benchmarks)
 endif()
 
 add_subdirectory(docs)

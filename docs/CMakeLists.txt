@@ -39,6 +39,14 @@ foreach(path IN LISTS example_sources)
 endforeach()
 file(WRITE "${WALTERS_DOCS_GENERATED}/examples.dox" "${examples}")
 
+# The CARE benchmark page (scripts/benchmark-care overwrites this placeholder with a measurement).
+if(NOT EXISTS "${WALTERS_DOCS_GENERATED}/benchmark_care.md")
+  file(WRITE "${WALTERS_DOCS_GENERATED}/benchmark_care.md"
+    "# CARE speed against SciPy {#benchmark_care}\n\nNot measured in this build: run "
+    "`scripts/benchmark-care --build <optimised build> --out ${WALTERS_DOCS_GENERATED}/benchmark_care.md` "
+    "(needs the benchmarks and python3-scipy), then rebuild the docs.\n")
+endif()
+
 configure_file(Doxyfile.in "${WALTERS_DOCS_OUT}/Doxyfile" @ONLY)
 add_custom_target(docs
   COMMAND ${CMAKE_COMMAND} -E make_directory "${WALTERS_DOCS_OUT}/html"

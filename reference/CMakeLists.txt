@@ -7,7 +7,10 @@ add_library(walters::walters ALIAS walters)
 target_include_directories(walters PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(walters PUBLIC Eigen3::Eigen Boost::headers)
+target_link_libraries(walters PUBLIC Eigen3::Eigen Boost::headers PRIVATE PkgConfig::LAPACKE)
+# Eigen and the standard library parsed once for the whole library (compile time: issue 10).
+target_precompile_headers(walters PRIVATE <Eigen/Dense> <complex> <string> <vector> <cmath>
+                                          <limits> <algorithm> <stdexcept>)
 target_compile_features(walters PUBLIC cxx_std_20)
 set_target_properties(walters PROPERTIES POSITION_INDEPENDENT_CODE ON)
 walters_set_warnings(walters)

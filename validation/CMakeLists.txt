@@ -18,9 +18,13 @@ target_compile_definitions(walters_audit_support PUBLIC
   WALTERS_DEFAULT_AUDIT_DIR="${WALTERS_AUDIT_DIR}"
   WALTERS_VALIDATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 walters_set_warnings(walters_audit_support)
+# Eigen, nlohmann-json and the audit session parsed once for every validation program.
+target_precompile_headers(walters_audit_support PRIVATE <Eigen/Dense> <nlohmann/json.hpp>
+  "${CMAKE_CURRENT_SOURCE_DIR}/support/audit.hpp" <cmath> <string> <vector> <complex>)
 
 add_executable(walters_audit_runner support/audit_runner.cpp)
 target_link_libraries(walters_audit_runner PRIVATE walters_audit_support)
+target_precompile_headers(walters_audit_runner REUSE_FROM walters_audit_support)
 walters_set_warnings(walters_audit_runner)
 
 file(GLOB WALTERS_VALIDATION_PROGRAMS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/programs/*.cpp")
@@ -32,6 +36,7 @@ foreach(source IN LISTS WALTERS_VALIDATION_PROGRAMS)
   set(target walters_validate_${name})
   add_executable(${target} "${source}")
   target_link_libraries(${target} PRIVATE walters_audit_support)
+  target_precompile_headers(${target} REUSE_FROM walters_audit_support)
   walters_set_warnings(${target})
   list(APPEND audit_programs ${target})
   list(APPEND audit_commands COMMAND ${target} --out "${WALTERS_AUDIT_DIR}")

@@ -1,5 +1,4 @@
 // Numerical checks of the steps of derivations/annular_wing.md.
-#define BOOST_TEST_MODULE derivation_annular_wing
 #include <boost/test/unit_test.hpp>
 
 #include "walters/annular/lifting_line.hpp"
@@ -10,6 +9,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(check_annular_wing)
 
 namespace an = walters::annular;
 namespace tt = boost::test_tools;
@@ -52,3 +53,5 @@ BOOST_AUTO_TEST_CASE(vortex_centroid_in_theta_form) {
   const double den = gk::integrate([](double t) { return std::cos(t); }, 0.0, pi / 2);
   BOOST_TEST(num / den == pi / 4, tt::tolerance(1e-14));
 }
+
+BOOST_AUTO_TEST_SUITE_END()

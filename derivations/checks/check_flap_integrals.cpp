@@ -1,6 +1,5 @@
 // Checks of derivations/flap_integrals.md: Eq. (3.35) as Glauert's result, the corrected closed
 // forms of the strip integrals of Eq. (3.36), the failure of the printed ones, and the bounds.
-#define BOOST_TEST_MODULE derivation_flap_integrals
 #include <boost/test/unit_test.hpp>
 
 #include "walters/aero/flap.hpp"
@@ -9,6 +8,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(check_flap_integrals)
 
 namespace aero = walters::aero;
 namespace tt = boost::test_tools;
@@ -81,3 +82,5 @@ BOOST_AUTO_TEST_CASE(example_values_and_bounds) {
     }
   BOOST_TEST(2.0 / pi * (2.0 - 0.39) > 1.0);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

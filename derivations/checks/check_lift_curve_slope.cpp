@@ -1,11 +1,12 @@
 // Numerical checks of the steps of derivations/lift_curve_slope.md.
-#define BOOST_TEST_MODULE derivation_lift_curve_slope
 #include <boost/test/unit_test.hpp>
 
 #include "walters/aero/lift_curve_slope.hpp"
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(check_lift_curve_slope)
 
 namespace tt = boost::test_tools;
 
@@ -46,3 +47,5 @@ BOOST_AUTO_TEST_CASE(small_aspect_ratio_expansion) {
     BOOST_TEST((ratio - 1.0) / (ar * ar) == -1.0 / (4.0 * k * k), tt::tolerance(1e-3));
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,5 @@
 // Checks of derivations/lifting_line_integrals.md: the exact integrals behind Eq. (3.6), the
 // normalisation of the lift, and what Eq. (3.15) computes for a tapered wing.
-#define BOOST_TEST_MODULE derivation_lifting_line_integrals
 #include <boost/test/unit_test.hpp>
 
 #include "walters/aero/monoplane.hpp"
@@ -11,6 +10,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(check_lifting_line_integrals)
 
 namespace aero = walters::aero;
 namespace tt = boost::test_tools;
@@ -87,3 +88,5 @@ BOOST_AUTO_TEST_CASE(taper_integrals) {
   BOOST_TEST(near(aero::taper_integral(7, 8.5 / 10.2), 0.022117));
   BOOST_TEST(near(aero::taper_integral(1, 0.77), 0.387004));
 }
+
+BOOST_AUTO_TEST_SUITE_END()

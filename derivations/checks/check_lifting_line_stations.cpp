@@ -1,12 +1,13 @@
 // Checks of derivations/lifting_line_stations.md: the station-convergence table (values to the
 // printed digits) and the conditioning of the collocation matrices.
-#define BOOST_TEST_MODULE derivation_lifting_line_stations
 #include <boost/test/unit_test.hpp>
 
 #include "walters/aero/monoplane.hpp"
 #include "walters/aero/rectangular_lifting_line.hpp"
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(check_lifting_line_stations)
 
 namespace aero = walters::aero;
 
@@ -40,3 +41,5 @@ BOOST_AUTO_TEST_CASE(full_rank_for_every_station_count) {
     }
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,15 +1,15 @@
 // Numerical checks of the steps of derivations/lqr.md.
-#define BOOST_TEST_MODULE derivation_lqr
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/care.hpp"
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/lqr.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <complex>
 #include <random>
+
+BOOST_AUTO_TEST_SUITE(check_lqr)
 
 namespace ctl = walters::control;
 using Eigen::MatrixXd;
@@ -81,3 +81,5 @@ BOOST_AUTO_TEST_CASE(kalman_identity) {
     BOOST_TEST((lhs - rhs).norm() <= 1e-11 * rhs.norm());
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,14 +1,14 @@
 // Numerical checks of the steps of derivations/towed_vehicle.md.
-#define BOOST_TEST_MODULE derivation_towed_vehicle
 #include <boost/test/unit_test.hpp>
 
 #include "walters/towed/towed_state_space.hpp"
 
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <random>
+
+BOOST_AUTO_TEST_SUITE(check_towed_vehicle)
 
 namespace tw = walters::towed;
 namespace tt = boost::test_tools;
@@ -47,7 +47,11 @@ BOOST_AUTO_TEST_CASE(pure_spring_mode) {
   for (double k : {1000.0, 2000.0, 2742.0, 4000.0}) {
     const auto s = tw::towed_state_space(b, {100.0, 0.0, 0.0}, tw::StabilityDerivatives{}, k);
     const Eigen::Matrix2d blk = s.A.block<2, 2>(4, 4);
-    const auto ev = Eigen::EigenSolver<Eigen::Matrix2d>(blk).eigenvalues();
-    BOOST_TEST(std::abs(ev(0).imag()) == std::sqrt(1.25 * k), tt::tolerance(1e-12));
+    // Eigenvalues of a 2x2 block from its trace and determinant (closed form).
+    const double tr = blk.trace(), det = blk.determinant();
+    const double im = std::sqrt(std::max(0.0, det - 0.25 * tr * tr));
+    BOOST_TEST(im == std::sqrt(1.25 * k), tt::tolerance(1e-12));
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

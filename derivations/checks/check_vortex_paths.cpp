@@ -1,6 +1,5 @@
 // Steps of derivations/vortex_paths.md: the primitive G_d of the image term and the closed form
 // of theta(xbar) for constant abar.
-#define BOOST_TEST_MODULE derivation_vortex_paths
 #include <boost/test/unit_test.hpp>
 
 #include "walters/vortex/half_wing_body.hpp"
@@ -9,6 +8,8 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(check_vortex_paths)
 
 namespace tt = boost::test_tools;
 
@@ -31,3 +32,5 @@ BOOST_AUTO_TEST_CASE(closed_form_equals_quadrature_of_eq_3_31) {
   BOOST_TEST(walters::vortex::half_wing_theta_rate(nu, abar, 1e9) == 2 * nu * (1 / d1 - 1 / abar) / abar,
              tt::tolerance(1e-9));
 }
+
+BOOST_AUTO_TEST_SUITE_END()

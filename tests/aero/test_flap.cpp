@@ -1,5 +1,4 @@
 // Flap effectiveness, Eqs. (3.35)-(3.36), and the closed forms of the strip integrals.
-#define BOOST_TEST_MODULE aero_flap
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -7,6 +6,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_flap)
 
 namespace aero = walters::aero;
 namespace tt = boost::test_tools;
@@ -66,3 +67,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_input) {
   WALTERS_CHECK_DOMAIN_ERROR(aero::flap_integrals(0.5, 0.6), "Eq. (3.36)", "tip chord", "k1 = 0.5");
   WALTERS_CHECK_DOMAIN_ERROR(aero::flap_integrals_as_printed(0.3, 0.0), "Eq. (3.36)", "k2", "got 0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Eq. (3.1) lift-curve slope and Eq. (3.2) lift.
-#define BOOST_TEST_MODULE aero_lift_curve_slope
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -9,6 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_lift_curve_slope)
 
 namespace aero = walters::aero;
 namespace tt = boost::test_tools;
@@ -76,3 +77,5 @@ BOOST_AUTO_TEST_CASE(rejects_arguments_outside_the_domain) {
   WALTERS_CHECK_DOMAIN_ERROR(aero::lift(1.0, 1.0, 1.0, 0.0, 0.1), "Eq. (3.2)", "slope", "got 0");
   WALTERS_CHECK_DOMAIN_ERROR(aero::lift(1.0, 1.0, 1.0, 1.0, nan), "Eq. (3.2)", "angle", "got nan");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,5 @@
 // Lifting-line analyses of Section 3.2.1: rectangular wing (3.3)-(3.9), trapezoidal wing
 // (3.10)-(3.15), the collocation solve with its least-squares fall-back.
-#define BOOST_TEST_MODULE aero_lifting_line
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -12,6 +11,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_lifting_line)
 
 namespace aero = walters::aero;
 namespace tt = boost::test_tools;
@@ -150,3 +151,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_input) {
   m.setOnes();
   WALTERS_CHECK_DOMAIN_ERROR(aero::solve_collocation(m, Eigen::Vector2d(1, 1), {1, 3}), "Eq. (3.5)", "square", "2 x 3");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

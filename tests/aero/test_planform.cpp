@@ -1,11 +1,12 @@
 // Planform area and aspect ratio of the Table 5.1 surfaces.
-#define BOOST_TEST_MODULE aero_planform
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
 #include "walters/aero/planform.hpp"
 
 #include <limits>
+
+BOOST_AUTO_TEST_SUITE(test_planform)
 
 namespace aero = walters::aero;
 namespace tt = boost::test_tools;
@@ -35,3 +36,5 @@ BOOST_AUTO_TEST_CASE(rejects_non_positive_or_non_finite_geometry) {
   WALTERS_CHECK_DOMAIN_ERROR(aero::aspect_ratio(1.0, 0.0, aero::Mounting::full_wing), "Table 5.1", "area", "got 0");
   WALTERS_CHECK_DOMAIN_ERROR(aero::aspect_ratio(-3.0, 1.0, aero::Mounting::half_wing), "Table 5.1", "span", "got -3");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Vortex-lattice lifting-surface model: discrete textbook case, limits, symmetry, bad input.
-#define BOOST_TEST_MODULE aero_vortex_lattice
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -9,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(test_vortex_lattice)
 
 namespace aero = walters::aero;
 namespace tt = boost::test_tools;
@@ -133,3 +134,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_input) {
   WALTERS_CHECK_DOMAIN_ERROR(aero::unswept_quarter_chord_planform(1, -1, 1), "VLM", "tip chord", "got -1");
   WALTERS_CHECK_DOMAIN_ERROR(aero::vortex_lattice(aero::TrapezoidalPlanform{1, 1, -2, 0}, 2, 2), "VLM", "semi-span", "got -2");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Lifting-line theory of the untwisted ring wing, Eqs. (3.57)-(3.60).
-#define BOOST_TEST_MODULE annular_lifting_line
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -10,6 +9,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_lifting_line)
 
 namespace an = walters::annular;
 namespace tt = boost::test_tools;
@@ -87,3 +88,5 @@ BOOST_AUTO_TEST_CASE(rejects_arguments_outside_the_domain) {
   WALTERS_CHECK_DOMAIN_ERROR(an::lifting_line_induced_drag_coefficient(1.0, std::numeric_limits<double>::infinity()),
                              "Eq. (3.60)", "alpha", "got inf");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

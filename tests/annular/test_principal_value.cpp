@@ -1,5 +1,4 @@
 // Principal-value integrals of Appendix A and the companion sin integral of Eq. (3.54).
-#define BOOST_TEST_MODULE annular_principal_value
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -7,6 +6,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_principal_value)
 
 namespace an = walters::annular;
 using std::numbers::pi;
@@ -56,3 +57,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_arguments) {
   WALTERS_CHECK_DOMAIN_ERROR(an::cot_kernel_principal_value([](double) { return std::nan(""); }, 0.2),
                              "Appendix A", "finite", "nan");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

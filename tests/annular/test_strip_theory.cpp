@@ -1,5 +1,4 @@
 // Strip theory of the ring wing, Eqs. (3.37)-(3.39).
-#define BOOST_TEST_MODULE annular_strip_theory
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -10,6 +9,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_strip_theory)
 
 namespace an = walters::annular;
 namespace tt = boost::test_tools;
@@ -69,3 +70,5 @@ BOOST_AUTO_TEST_CASE(rejects_arguments_outside_the_domain) {
   WALTERS_CHECK_DOMAIN_ERROR(an::strip_lift_curve_slope(0.0), "Eq. (3.39)", "m0", "got 0");
   WALTERS_CHECK_DOMAIN_ERROR(an::strip_virtual_angle(2.0, 0.1), "Eq. (3.37)", "alpha", "got 2");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

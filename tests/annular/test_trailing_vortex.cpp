@@ -1,5 +1,4 @@
 // Trailing vortices of the ring wing, Eqs. (3.61)-(3.64).
-#define BOOST_TEST_MODULE annular_trailing_vortex
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -10,6 +9,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_trailing_vortex)
 
 namespace an = walters::annular;
 namespace tt = boost::test_tools;
@@ -58,3 +59,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_input) {
   WALTERS_CHECK_DOMAIN_ERROR(an::circulation_gradient_y(1.0, 1.0, 1.0), "Eq. (3.63)", "y", "got 1");
   WALTERS_CHECK_DOMAIN_ERROR(an::trailing_vortex_strength(std::nan("")), "Eq. (3.61)", "A0", "got nan");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

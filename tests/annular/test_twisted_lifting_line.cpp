@@ -1,6 +1,5 @@
 // Twisted ring wing, Eqs. (3.52)-(3.57): projection against collocation with the numerical
 // kernel, reduction to Eq. (3.58), C_L and C_Di by formula and by quadrature.
-#define BOOST_TEST_MODULE annular_twisted_lifting_line
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -9,6 +8,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_twisted_lifting_line)
 
 namespace an = walters::annular;
 namespace tt = boost::test_tools;
@@ -99,3 +100,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_input) {
   WALTERS_CHECK_DOMAIN_ERROR(an::solve_twisted_wing(v, r, c, std::nan(""), zero, 3), "Eq. (3.57)", "alpha", "got nan");
   WALTERS_CHECK_DOMAIN_ERROR(an::solve_twisted_wing(v, r, c, alpha, zero, 0), "Eq. (3.57)", "terms", "got 0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

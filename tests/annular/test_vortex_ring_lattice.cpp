@@ -1,5 +1,4 @@
 // Vortex-ring lattice of the ring wing (beyond the thesis): symmetry, limits, convergence.
-#define BOOST_TEST_MODULE annular_vortex_ring_lattice
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -9,6 +8,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_vortex_ring_lattice)
 
 namespace an = walters::annular;
 namespace tt = boost::test_tools;
@@ -67,3 +68,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_input) {
   WALTERS_CHECK_DOMAIN_ERROR(an::solve_vortex_ring_lattice(1.0, 0, 16), "Section 3.2.2", "chordwise", "got 0");
   WALTERS_CHECK_DOMAIN_ERROR(an::solve_vortex_ring_lattice(1.0, 2, 18), "Section 3.2.2", "multiple of 4", "2 x 18");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Alternate lifting line (Weissinger, McCormick) as quoted in Section 3.2.2.
-#define BOOST_TEST_MODULE annular_weissinger
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -9,6 +8,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_weissinger)
 
 namespace an = walters::annular;
 namespace tt = boost::test_tools;
@@ -41,3 +42,5 @@ BOOST_AUTO_TEST_CASE(rejects_arguments_outside_the_domain) {
   WALTERS_CHECK_DOMAIN_ERROR(an::alternate_lift_coefficient(1.0, std::nan("")), "Section 3.2.2", "alpha",
                              "got nan");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -3,12 +3,19 @@
 // of the modes unstable), m = 4 inputs (2 for n = 6), Q = C^T C + 0.1 I with n/2 rows in C,
 // R = I. (A 200-state plant driven by two inputs alone is beyond working precision: its
 // stable subspace is not a graph to 1e-18.)
+//
+// With WALTERS_BENCH_DUMP=<dir> set, each problem is also written to <dir>/care_<n>_{A,B,Q,R}.txt
+// (17 significant digits), so that scripts/benchmark-care can time SciPy on the same matrices.
 #include "walters/control/care.hpp"
 #include "walters/control/frequency_response.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
 #include <random>
+#include <string>
 
 namespace {
 
@@ -30,6 +37,18 @@ Problem make_problem(int n) {
   p.Q = p.C.transpose() * p.C + 0.1 * Eigen::MatrixXd::Identity(n, n);
   p.R = Eigen::MatrixXd::Identity(m, m);
   p.D = Eigen::MatrixXd::Zero(p.C.rows(), m);
+  if (const char* dir = std::getenv("WALTERS_BENCH_DUMP")) {
+    const auto dump = [&](const char* name, const Eigen::MatrixXd& x) {
+      std::ofstream out(std::string(dir) + "/care_" + std::to_string(n) + "_" + name + ".txt");
+      out << std::setprecision(17);
+      for (Eigen::Index i = 0; i < x.rows(); ++i)
+        for (Eigen::Index j = 0; j < x.cols(); ++j) out << x(i, j) << (j + 1 < x.cols() ? ' ' : '\n');
+    };
+    dump("A", p.A);
+    dump("B", p.B);
+    dump("Q", p.Q);
+    dump("R", p.R);
+  }
   return p;
 }
 

@@ -1,5 +1,4 @@
 // Section 3.3.3 CARE: analytic solutions, error conditions, and the Schur ordering it rests on.
-#define BOOST_TEST_MODULE control_care
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/care.hpp"
@@ -8,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <string>
+
+BOOST_AUTO_TEST_SUITE(test_care)
 
 namespace ctl = walters::control;
 namespace tt = boost::test_tools;
@@ -138,3 +139,5 @@ BOOST_AUTO_TEST_CASE(undetectable_but_stabilisable_problem_when_allowed) {
   BOOST_TEST(sol.K(0, 0) == 2.0, tt::tolerance(4 * eps));
   BOOST_TEST(sol.closed_loop_poles(0).real() == -1.0, tt::tolerance(4 * eps));
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,5 @@
 // Hard CARE problems: nearly unstabilisable pairs, closed-loop poles near the imaginary axis,
 // badly scaled states. Each case logs the accuracy reached (see derivations/lqr.md, table).
-#define BOOST_TEST_MODULE control_care_hard
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/care.hpp"
@@ -8,6 +7,8 @@
 #include "walters/control/errors.hpp"
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(test_care_hard)
 
 namespace ctl = walters::control;
 using Eigen::MatrixXd;
@@ -115,3 +116,5 @@ BOOST_AUTO_TEST_CASE(badly_scaled_states) {
     }
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,5 @@
 // Property tests of solve_care on seeded random stabilisable systems, cross-checked by two
 // independent algorithms (matrix sign function; Newton-Kleinman from Bass's stabilising gain).
-#define BOOST_TEST_MODULE control_care_properties
 #include <boost/test/unit_test.hpp>
 
 #include "care_test_problems.hpp"
@@ -10,10 +9,12 @@
 #include "walters/control/lqr.hpp"
 #include "walters/control/lyapunov.hpp"
 
-#include <Eigen/Eigenvalues>
+#include "walters/linalg/lapack.hpp"
 
 #include <limits>
 #include <random>
+
+BOOST_AUTO_TEST_SUITE(test_care_properties)
 
 namespace ctl = walters::control;
 using Eigen::MatrixXd;
@@ -47,7 +48,7 @@ BOOST_AUTO_TEST_CASE(random_systems_satisfy_the_properties_and_agree_across_meth
         // K symmetric (exactly, by construction) and positive semidefinite.
         BOOST_TEST((sol.K - sol.K.transpose()).norm() == 0.0);
         const double kmin =
-            Eigen::SelfAdjointEigenSolver<MatrixXd>(sol.K, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+            walters::linalg::symmetric_eigenvalues(sol.K).minCoeff();
         BOOST_TEST(kmin >= -1e-12 * kn);
         // A - BG Hurwitz.
         BOOST_TEST(sol.closed_loop_poles.real().maxCoeff() < 0.0);
@@ -73,7 +74,7 @@ BOOST_AUTO_TEST_CASE(random_systems_satisfy_the_properties_and_agree_across_meth
         // Independent algorithm 2: Newton-Kleinman from Bass's gain.
         // (Bass's Z is a Gramian, ill-conditioned for larger n with one input; skip those.)
         const MatrixXd g0 = bass_gain(p.A, p.B);
-        if (Eigen::EigenSolver<MatrixXd>(p.A - p.B * g0, false).eigenvalues().real().maxCoeff() >= 0) {
+        if (walters::linalg::eigenvalues(MatrixXd(p.A - p.B * g0)).real().maxCoeff() >= 0) {
           ++bass_failed;
           continue;
         }
@@ -105,12 +106,12 @@ BOOST_AUTO_TEST_CASE(optimal_gain_beats_perturbed_gains) {
       const MatrixXd dg = 1e-2 * MatrixXd::NullaryExpr(2, 6, [&] { return nd(gen); });
       const MatrixXd g = res.G + dg;
       const MatrixXd acl = p.A - p.B * g;
-      if (Eigen::EigenSolver<MatrixXd>(acl, false).eigenvalues().real().maxCoeff() >= 0) continue;
+      if (walters::linalg::eigenvalues(acl).real().maxCoeff() >= 0) continue;
       const MatrixXd pc = ctl::solve_lyapunov(acl, p.Q + g.transpose() * p.R * g);
-      const double lo = Eigen::SelfAdjointEigenSolver<MatrixXd>(pc - res.K, Eigen::EigenvaluesOnly)
-                            .eigenvalues()
-                            .minCoeff();
+      const double lo = walters::linalg::symmetric_eigenvalues(pc - res.K).minCoeff();
       BOOST_TEST(lo >= -1e-10 * res.K.norm());
     }
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Frequency response G(jw) = C (jw I - A)^-1 B + D and its dB/phase helpers.
-#define BOOST_TEST_MODULE control_frequency_response
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/errors.hpp"
@@ -9,6 +8,8 @@
 #include <complex>
 #include <numbers>
 #include <random>
+
+BOOST_AUTO_TEST_SUITE(test_frequency_response)
 
 namespace ctl = walters::control;
 namespace tt = boost::test_tools;
@@ -76,3 +77,5 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused) {
                                                   MatrixXd::Zero(1, 1), Eigen::VectorXd::Zero(1)),
                     ctl::convergence_error);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Section 3.3.3 LQR gain, Eq. (3.92) optimal cost, and the Bryson weights.
-#define BOOST_TEST_MODULE control_lqr
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -10,6 +9,8 @@
 
 #include <cmath>
 #include <limits>
+
+BOOST_AUTO_TEST_SUITE(test_lqr)
 
 namespace ctl = walters::control;
 namespace tt = boost::test_tools;
@@ -93,3 +94,5 @@ BOOST_AUTO_TEST_CASE(bryson_weights_follow_the_rule) {
                              "Section 3.3.3 Bryson weights", "y_max(1)", "got -2");
   BOOST_CHECK_THROW((void)ctl::bryson_q(c, VectorXd::Ones(3)), ctl::dimension_error);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

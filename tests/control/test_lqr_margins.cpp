@@ -1,5 +1,4 @@
 // Guaranteed margins of LQR loops (return difference at the plant input).
-#define BOOST_TEST_MODULE control_lqr_margins
 #include <boost/test/unit_test.hpp>
 
 #include "care_test_problems.hpp"
@@ -10,6 +9,8 @@
 #include <limits>
 #include <numbers>
 #include <random>
+
+BOOST_AUTO_TEST_SUITE(test_lqr_margins)
 
 namespace ctl = walters::control;
 namespace tt = boost::test_tools;
@@ -63,3 +64,5 @@ BOOST_AUTO_TEST_CASE(a_non_optimal_gain_can_fail) {
   BOOST_TEST(mg.min_return_difference < 1.0);
   BOOST_TEST(!mg.guaranteed_margins_hold);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,5 @@
 // Building blocks of the CARE solver: ordered real Schur form, Lyapunov solver, PBH tests,
 // ZOH time responses.
-#define BOOST_TEST_MODULE control_numerics
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/errors.hpp"
@@ -11,11 +10,13 @@
 
 #include <boost/numeric/odeint.hpp>
 
-#include <Eigen/Eigenvalues>
+#include "walters/linalg/lapack.hpp"
 
 #include <cmath>
 #include <random>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(test_numerics)
 
 namespace ctl = walters::control;
 namespace tt = boost::test_tools;
@@ -34,13 +35,19 @@ BOOST_AUTO_TEST_CASE(ordered_schur_is_a_similarity_with_stable_block_first) {
     for (int j = 0; j < n; ++j)
       for (int i = j + 2; i < n; ++i) BOOST_TEST(os.T(i, j) == 0.0);
     // Eigenvalues of the leading block are exactly the stable ones of M.
-    const auto all = Eigen::EigenSolver<MatrixXd>(m, false).eigenvalues();
+    const auto all = walters::linalg::eigenvalues(m);
     const int stable = static_cast<int>((all.real().array() < 0.0).count());
     BOOST_TEST(os.stable == stable);
     if (stable > 0 && stable < n) {
       BOOST_TEST(os.T(stable, stable - 1) == 0.0); // no 2x2 block straddles the split
-      const auto lead = Eigen::EigenSolver<MatrixXd>(os.T.topLeftCorner(stable, stable), false).eigenvalues();
-      BOOST_TEST((lead.real().array() < 0.0).all());
+      // Real parts of the leading block's eigenvalues read off its 1x1 and 2x2 diagonal
+      // blocks (a 2x2 block's pair has real part trace / 2): independent of LAPACK.
+      for (int i = 0; i < stable;) {
+        const bool pair = i + 1 < stable && os.T(i + 1, i) != 0.0;
+        const double re = pair ? 0.5 * (os.T(i, i) + os.T(i + 1, i + 1)) : os.T(i, i);
+        BOOST_TEST(re < 0.0);
+        i += pair ? 2 : 1;
+      }
     }
   }
 }
@@ -167,3 +174,5 @@ BOOST_AUTO_TEST_CASE(zoh_sampled_input_matches_odeint) {
   }
   BOOST_TEST(worst <= 1e-11);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

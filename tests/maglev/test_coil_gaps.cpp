@@ -1,5 +1,4 @@
 // Section 3.3.2 coil gaps: levitation h_n, propulsion b_n, lateral yb_n and the 7-DOF rear coils.
-#define BOOST_TEST_MODULE maglev_coil_gaps
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -9,6 +8,8 @@
 
 #include <cmath>
 #include <limits>
+
+BOOST_AUTO_TEST_SUITE(test_coil_gaps)
 
 namespace mg = walters::maglev;
 
@@ -67,3 +68,5 @@ BOOST_AUTO_TEST_CASE(bad_input) {
   p.nominal_gap = 0.0;
   WALTERS_CHECK_DOMAIN_ERROR(mg::coil_gaps(p, {}, {}, false), "Section 3.3.2", "nominal gap h0", "got 0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Section 5.1.1: control-angle mixing of the Magneplane surfaces and the surface comparison.
-#define BOOST_TEST_MODULE maglev_control_mixing
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -9,6 +8,8 @@
 #include <Eigen/QR>
 
 #include <limits>
+
+BOOST_AUTO_TEST_SUITE(test_control_mixing)
 
 namespace mg = walters::maglev;
 namespace tt = boost::test_tools;
@@ -63,3 +64,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_input) {
   WALTERS_CHECK_DOMAIN_ERROR(mg::surface_contribution(1, 1, 0.0, 1, 1, 1, 0, 0.1), "Section 5.1.1", "area S", "got 0");
   WALTERS_CHECK_DOMAIN_ERROR(mg::surface_contribution(1, 1, 1, 1, 1, 1, 2, 0.1), "Section 5.1.1", "roll_sign", "got 2");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Eqs. (3.88)-(3.91): the bending degree of freedom and the separation of theta-ddot, delta-ddot.
-#define BOOST_TEST_MODULE maglev_flexible_mode
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -7,6 +6,8 @@
 #include "walters/maglev/flexible_mode.hpp"
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(test_flexible_mode)
 
 namespace mg = walters::maglev;
 namespace tt = boost::test_tools;
@@ -81,3 +82,5 @@ BOOST_AUTO_TEST_CASE(bad_input) {
   p.mass = 0.0;
   WALTERS_CHECK_DOMAIN_ERROR(mg::flexible_rates(p, {}, {}, {}), "Eq. (3.88)", "mass m", "got 0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

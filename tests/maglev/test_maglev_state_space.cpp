@@ -1,5 +1,4 @@
 // Central-difference linearisation, trim and LQR of the longitudinal maglev model.
-#define BOOST_TEST_MODULE maglev_state_space
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -8,6 +7,8 @@
 #include "walters/maglev/maglev_state_space.hpp"
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(test_maglev_state_space)
 
 namespace mg = walters::maglev;
 namespace tt = boost::test_tools;
@@ -78,3 +79,5 @@ BOOST_AUTO_TEST_CASE(bad_input) {
                                                     Eigen::VectorXd::Zero(2), Eigen::Vector2d::Zero()),
                              "Eq. (3.77)", "state vector", "got 3");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Eqs. (3.76)-(3.87): trim, symmetry and derivatives of the rigid-body force and moment terms.
-#define BOOST_TEST_MODULE maglev_rigid_body_equations
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -7,6 +6,8 @@
 #include "walters/maglev/rigid_body_equations.hpp"
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(test_rigid_body_equations)
 
 namespace mg = walters::maglev;
 namespace tt = boost::test_tools;
@@ -104,3 +105,5 @@ BOOST_AUTO_TEST_CASE(bad_input) {
   x.z = -0.6; // all gaps closed beyond the track
   WALTERS_CHECK_DOMAIN_ERROR(mg::maglev_loads(p, x, {}, {}), "Eq. (3.76)", "touches");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Section 3.3.1 stability and control derivatives of the towed vehicle.
-#define BOOST_TEST_MODULE towed_derivatives
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -7,6 +6,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_derivatives)
 
 namespace tw = walters::towed;
 namespace tt = boost::test_tools;
@@ -87,3 +88,5 @@ BOOST_AUTO_TEST_CASE(bad_input_names_section_and_value) {
   WALTERS_CHECK_DOMAIN_ERROR(tw::thin_aerofoil_flap_moment_slope(1.0), eq, "flap-chord ratio E", "got 1");
   WALTERS_CHECK_DOMAIN_ERROR(tw::control_surface_slope(0.0), eq, "A_c", "got 0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

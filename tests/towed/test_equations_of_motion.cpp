@@ -1,11 +1,12 @@
 // Eqs. (3.65)-(3.74): non-linear, small-angle and linear towed-vehicle equations, trim, G.
-#define BOOST_TEST_MODULE towed_equations_of_motion
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
 #include "walters/towed/equations_of_motion.hpp"
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(test_equations_of_motion)
 
 namespace tw = walters::towed;
 namespace tt = boost::test_tools;
@@ -122,3 +123,5 @@ BOOST_AUTO_TEST_CASE(bad_input_names_equation_and_value) {
   WALTERS_CHECK_DOMAIN_ERROR(tw::net_aft_inertia({50, 25, 3.2, 0.0, 0, 0, 0.51}), "Eq. (3.67)", "B_A", "got 0");
   WALTERS_CHECK_DOMAIN_ERROR(tw::cable_from_lift_and_drag(1470.0, 0.0, 50.0), "Section 3.3.1 trim conditions", "steady drag D_v", "got 0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,14 +1,15 @@
 // Sections 3.3.3 and 5.2.2: LQR modal control of the towed vehicle, gust response, flexible mode.
-#define BOOST_TEST_MODULE towed_modal_control
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
 #include "walters/towed/modal_control.hpp"
 
-#include <Eigen/Eigenvalues>
+#include "walters/linalg/lapack.hpp"
 
 #include <cmath>
 #include <complex>
+
+BOOST_AUTO_TEST_SUITE(test_modal_control)
 
 namespace tw = walters::towed;
 namespace tt = boost::test_tools;
@@ -59,13 +60,13 @@ BOOST_AUTO_TEST_CASE(gust_response_equals_a_direct_solve) {
 
 BOOST_AUTO_TEST_CASE(lqr_designs_stabilise_the_unstable_towed_model) {
   const auto s = sample_model();
-  const Eigen::VectorXcd open = Eigen::EigenSolver<Eigen::MatrixXd>(s.A).eigenvalues();
+  const Eigen::VectorXcd open = walters::linalg::eigenvalues(s.A);
   BOOST_TEST(open.real().maxCoeff() > 0.0); // the open loop is unstable (Section 5.2 model)
   BOOST_TEST(tw::towed_stabilisable(s, tw::ControlSet::eta_only));
   for (auto set : {tw::ControlSet::eta_only, tw::ControlSet::eta_and_xi}) {
     const auto d = tw::modal_lqr(s, tw::nominal_bryson_maxima(), set);
     BOOST_TEST(d.G.rows() == (set == tw::ControlSet::eta_only ? 1 : 2));
-    const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(d.A_closed).eigenvalues();
+    const Eigen::VectorXcd ev = walters::linalg::eigenvalues(d.A_closed);
     BOOST_TEST(ev.real().maxCoeff() < 0.0);
     BOOST_TEST(d.closed_loop_poles.real().maxCoeff() == ev.real().maxCoeff(), tt::tolerance(1e-8));
   }
@@ -79,3 +80,5 @@ BOOST_AUTO_TEST_CASE(bad_maxima_name_the_section) {
   m.rho = -1.0;
   WALTERS_CHECK_DOMAIN_ERROR(tw::modal_lqr(sample_model(), m, tw::ControlSet::eta_and_xi), "Section 3.3.3 Bryson weights", "rho", "-1");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Eq. (3.75): A, B, L of the towed vehicle; numerical linearisation; spring stiffness.
-#define BOOST_TEST_MODULE towed_state_space
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -7,6 +6,8 @@
 #include "walters/towed/towed_state_space.hpp"
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(test_towed_state_space)
 
 namespace tw = walters::towed;
 namespace tt = boost::test_tools;
@@ -107,3 +108,5 @@ BOOST_AUTO_TEST_CASE(bad_input_names_equation_and_value) {
   WALTERS_CHECK_DOMAIN_ERROR(tw::spring_stiffness(40.0, -1.6), "Section 5.2.1 spring stiffness", "B_A", "-1.6");
   WALTERS_CHECK_DOMAIN_ERROR(tw::short_period_eigenvalue(Eigen::Matrix4d::Identity()), "Section 5.2.1 spring stiffness", "no oscillatory mode");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

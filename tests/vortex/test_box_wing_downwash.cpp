@@ -1,5 +1,4 @@
 // Section 5.1.2, Eqs. (5.1)-(5.9): induced angles and moments on the box wing.
-#define BOOST_TEST_MODULE vortex_box_wing_downwash
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -11,6 +10,8 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_box_wing_downwash)
 
 namespace vx = walters::vortex;
 namespace tt = boost::test_tools;
@@ -98,3 +99,5 @@ BOOST_AUTO_TEST_CASE(bad_input_names_section_5_1_2) {
   const vx::BoxWingDownwash d(box, vortex);
   WALTERS_CHECK_DOMAIN_ERROR(d.moment(BoxPanel::ahs, 0.0024, -1.0, 1.48), "Eq. (5.8)", "speed V", "got -1");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

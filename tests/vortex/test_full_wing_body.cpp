@@ -1,5 +1,4 @@
 // Eqs. (3.32)-(3.34): full wing-body, printed equations against the direct Biot-Savart sum.
-#define BOOST_TEST_MODULE vortex_full_wing_body
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -7,6 +6,8 @@
 #include "walters/vortex/vortex_pair.hpp"
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(test_full_wing_body)
 
 namespace vx = walters::vortex;
 namespace tt = boost::test_tools;
@@ -56,3 +57,5 @@ BOOST_AUTO_TEST_CASE(bad_input_names_the_equation) {
   WALTERS_CHECK_DOMAIN_ERROR(vx::full_wing_rates_printed(0.01, 1.0, 0.1, 0.0), "Eq. (3.33)", "abar", "got 1");
   WALTERS_CHECK_DOMAIN_ERROR(vx::full_wing_path(0.01, {1.5, 0.0}, 1.0, 0.5), "Eq. (3.33)", "end station", "got 0.5");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

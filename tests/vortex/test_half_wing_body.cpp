@@ -1,5 +1,4 @@
 // Eqs. (3.20)-(3.31): half wing-body vortex path; closed form as the oracle.
-#define BOOST_TEST_MODULE vortex_half_wing_body
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -10,6 +9,8 @@
 
 #include <array>
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(test_half_wing_body)
 
 namespace vx = walters::vortex;
 namespace tt = boost::test_tools;
@@ -61,3 +62,5 @@ BOOST_AUTO_TEST_CASE(bad_input_names_the_equation) {
   WALTERS_CHECK_DOMAIN_ERROR(vx::half_wing_image_speeds(1.0, 5.0, 4.0, 0.0), "Eq. (3.22)", "outside the body", "got 4");
   WALTERS_CHECK_DOMAIN_ERROR(vx::half_wing_slopes(1.0, 5.0, 0.0, 6.0, 0.0, 0.0), "Eq. (3.29)", "speed V", "got 0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

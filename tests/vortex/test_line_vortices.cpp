@@ -1,5 +1,4 @@
 // Direct Biot-Savart sum and the circle images of Eq. (3.20).
-#define BOOST_TEST_MODULE vortex_line_vortices
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -8,6 +7,8 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_line_vortices)
 
 namespace vx = walters::vortex;
 namespace tt = boost::test_tools;
@@ -45,3 +46,5 @@ BOOST_AUTO_TEST_CASE(bad_input_names_the_equation) {
   WALTERS_CHECK_DOMAIN_ERROR(vx::inverse_point_radius(5.0, 4.0), "Eq. (3.20)", "outside the body", "got 4");
   WALTERS_CHECK_DOMAIN_ERROR(vx::inverse_point_radius(-1.0, 4.0), "Eq. (3.20)", "radius R", "got -1");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,5 +1,4 @@
 // Appendix B, program Vortex1: Heun's method as the thesis ran it.
-#define BOOST_TEST_MODULE vortex_vortex1
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -7,6 +6,8 @@
 #include "walters/vortex/vortex1.hpp"
 
 #include <cmath>
+
+BOOST_AUTO_TEST_SUITE(test_vortex1)
 
 namespace vx = walters::vortex;
 namespace tt = boost::test_tools;
@@ -77,3 +78,5 @@ BOOST_AUTO_TEST_CASE(bad_input_names_appendix_b) {
   in.xe = 0.0;
   WALTERS_CHECK_DOMAIN_ERROR(vx::run_vortex1(in), "Appendix B", "end station", "got 0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

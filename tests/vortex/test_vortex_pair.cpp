@@ -1,5 +1,4 @@
 // Eqs. (3.16)-(3.19): semi-infinite vortex, pair downwash and descent.
-#define BOOST_TEST_MODULE vortex_vortex_pair
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
@@ -14,6 +13,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_vortex_pair)
 
 namespace vx = walters::vortex;
 namespace tt = boost::test_tools;
@@ -73,3 +74,5 @@ BOOST_AUTO_TEST_CASE(bad_input_names_the_equation) {
   WALTERS_CHECK_DOMAIN_ERROR(vx::pair_descent_slope(1.0, 1.0, 0.0, 1.0), "Eq. (3.18)", "speed V", "got 0");
   WALTERS_CHECK_DOMAIN_ERROR(vx::pair_descent(1.0, 1.0, -3.0, 1.0), "Eq. (3.19)", "speed V", "got -3");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

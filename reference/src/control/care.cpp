@@ -1,4 +1,5 @@
 #include "walters/control/care.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include "care_internal.hpp"
 #include "validate.hpp"
@@ -6,7 +7,6 @@
 #include "walters/control/lyapunov.hpp"
 #include "walters/control/ordered_schur.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <limits>
@@ -200,7 +200,7 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   }
   out.K = k;
   out.relative_residual = rel;
-  out.closed_loop_poles = Eigen::EigenSolver<Eigen::MatrixXd>(a - s * k, false).eigenvalues();
+  out.closed_loop_poles = linalg::eigenvalues(a - s * k);
   if (!(rel <= options.residual_tolerance))
     throw convergence_error(ref, "CARE residual above tolerance",
                             "relative residual " + detail::fmt(rel) + " > " +

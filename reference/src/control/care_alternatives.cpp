@@ -1,4 +1,5 @@
 #include "walters/control/care_alternatives.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include "care_internal.hpp"
 #include "validate.hpp"
@@ -6,7 +7,6 @@
 #include "walters/control/lyapunov.hpp"
 #include "walters/error.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <cmath>
 
@@ -14,7 +14,7 @@ namespace walters::control {
 
 namespace {
 bool hurwitz(const Eigen::MatrixXd& m) {
-  return (Eigen::EigenSolver<Eigen::MatrixXd>(m, false).eigenvalues().real().array() < 0.0).all();
+  return (linalg::eigenvalues(m).real().array() < 0.0).all();
 }
 } // namespace
 

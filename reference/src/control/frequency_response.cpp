@@ -1,9 +1,9 @@
 #include "walters/control/frequency_response.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include "validate.hpp"
 #include "walters/error.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <limits>
@@ -70,9 +70,9 @@ FrequencyResponse frequency_response(const Eigen::MatrixXd& a, const Eigen::Matr
   detail::require_finite(ref, "D", d);
   detail::require_finite(ref, "omega", omega);
 
-  const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(a);
-  const Eigen::MatrixXd h = hess.matrixH();
-  const Eigen::MatrixXd p = hess.matrixQ();
+  const linalg::Hessenberg hess = linalg::hessenberg(a);
+  const Eigen::MatrixXd& h = hess.H;
+  const Eigen::MatrixXd& p = hess.Q;
   const Eigen::MatrixXcd bt = (p.transpose() * b).cast<std::complex<double>>();
   const Eigen::MatrixXcd ct = (c * p).cast<std::complex<double>>();
   const Eigen::MatrixXcd dc = d.cast<std::complex<double>>();

@@ -1,8 +1,8 @@
 #include "walters/control/lqr.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include "validate.hpp"
 
-#include <Eigen/Eigenvalues>
 
 namespace walters::control {
 
@@ -17,7 +17,7 @@ LqrResult lqr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::M
   LqrResult out;
   out.K = care.K;
   out.G = Eigen::LLT<Eigen::MatrixXd>(detail::symmetric_part(r)).solve(b.transpose() * care.K);
-  out.closed_loop_poles = Eigen::EigenSolver<Eigen::MatrixXd>(a - b * out.G, false).eigenvalues();
+  out.closed_loop_poles = linalg::eigenvalues(a - b * out.G);
   out.relative_residual = care.relative_residual;
   return out;
 }

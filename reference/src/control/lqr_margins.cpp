@@ -1,11 +1,11 @@
 #include "walters/control/lqr_margins.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include "validate.hpp"
 #include "walters/control/errors.hpp"
 #include "walters/control/frequency_response.hpp"
 #include "walters/error.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <complex>
@@ -20,7 +20,7 @@ using cd = std::complex<double>;
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 bool hurwitz_c(const Eigen::MatrixXcd& m) {
-  return (Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m, false).eigenvalues().real().array() < 0.0).all();
+  return (linalg::complex_eigenvalues(m).real().array() < 0.0).all();
 }
 
 // l(j w) of the single loop (ai, bi, gi).
@@ -79,13 +79,13 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
   const Eigen::LLT<Eigen::MatrixXd> llt(detail::symmetric_part(r));
   const Eigen::MatrixXd lt = llt.matrixU(); // L^T
   const Eigen::MatrixXd lt_inv = lt.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(m, m));
-  const bool a_singular_at_zero = Eigen::FullPivLU<Eigen::MatrixXd>(a).rank() < n;
+  const bool a_singular_at_zero = linalg::rank(a) < n;
   const Eigen::VectorXd grid_l = a_singular_at_zero ? Eigen::VectorXd(omega) : grid;
   const auto lfull = frequency_response(a, b, g, Eigen::MatrixXd::Zero(m, m), grid_l);
   out.min_return_difference = inf;
   for (std::size_t k = 0; k < lfull.values.size(); ++k) {
     const Eigen::MatrixXcd f = lt.cast<cd>() * (Eigen::MatrixXcd::Identity(m, m) + lfull.values[k]) * lt_inv.cast<cd>();
-    const double s = Eigen::JacobiSVD<Eigen::MatrixXcd>(f).singularValues()(m - 1);
+    const double s = linalg::complex_singular_values(f)(m - 1);
     if (s < out.min_return_difference) {
       out.min_return_difference = s;
       out.omega_at_min = grid_l(static_cast<Eigen::Index>(k));
@@ -108,7 +108,7 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
       else ch.gain_upper = std::min(ch.gain_upper, kc);
     };
     // omega = 0 (l(0) real) when A_i is invertible.
-    if (Eigen::FullPivLU<Eigen::MatrixXd>(ai).rank() == n) add_gain(loop_at(ai, bi, gi, 0.0));
+    if (linalg::rank(ai) == n) add_gain(loop_at(ai, bi, gi, 0.0));
     for (Eigen::Index k = 0; k + 1 < omega.size(); ++k) {
       const cd l0 = li.values[static_cast<std::size_t>(k)](0, 0), l1 = li.values[static_cast<std::size_t>(k + 1)](0, 0);
       if ((l0.imag() > 0) != (l1.imag() > 0) && (l0.real() < 0 || l1.real() < 0)) {
@@ -148,8 +148,8 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
   if (b.rows() != a.rows())
     throw dimension_error(ref, "mismatched shapes", "B must have " + std::to_string(a.rows()) + " rows, got " + detail::shape(b));
   Eigen::VectorXd mags(2 * a.rows());
-  mags << Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues().cwiseAbs(),
-      Eigen::EigenSolver<Eigen::MatrixXd>(a - b * g, false).eigenvalues().cwiseAbs();
+  mags << linalg::eigenvalues(a).cwiseAbs(),
+      linalg::eigenvalues(Eigen::MatrixXd(a - b * g)).cwiseAbs();
   double lo = inf, hi = 0.0;
   for (Eigen::Index k = 0; k < mags.size(); ++k)
     if (mags(k) > 0.0) {

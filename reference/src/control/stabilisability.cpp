@@ -2,8 +2,7 @@
 
 #include "validate.hpp"
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
+#include "walters/linalg/lapack.hpp"
 
 #include <limits>
 
@@ -19,8 +18,8 @@ double pbh_sigma_min(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, std::co
   p.leftCols(n) = a.cast<std::complex<double>>();
   p.leftCols(n).diagonal().array() -= lambda;
   p.rightCols(m) = b.cast<std::complex<double>>();
-  const Eigen::BDCSVD<Eigen::MatrixXcd> svd(p);
-  return svd.singularValues()(n - 1);
+  const Eigen::VectorXd sv = linalg::complex_singular_values(p);
+  return sv(n - 1);
 }
 
 // Upper estimate of the same sigma_min in O(n^2 m) from the Hessenberg form A = U H U^T
@@ -101,11 +100,11 @@ PbhResult compressed(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, bool on
   const Eigen::Index n = a.rows();
   PbhResult result;
   result.threshold = threshold;
-  const Eigen::VectorXcd lambdas = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
+  const Eigen::VectorXcd lambdas = linalg::eigenvalues(a);
   const double stable_below = -tol.stability * a.norm();
-  const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(a);
-  const Eigen::MatrixXd h = hess.matrixH();
-  const Eigen::MatrixXd bt = Eigen::MatrixXd(hess.matrixQ()).transpose() * b;
+  const linalg::Hessenberg hess = linalg::hessenberg(a);
+  const Eigen::MatrixXd& h = hess.H;
+  const Eigen::MatrixXd bt = hess.Q.transpose() * b;
   for (Eigen::Index i = 0; i < n; ++i) {
     const std::complex<double> lambda = lambdas(i);
     // Modes clearly in the open left half-plane need no test for stabilisability.
@@ -145,13 +144,13 @@ PbhResult pbh_controllability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
     // every mode at once. Otherwise B may be replaced by F = U_r Sigma_r (F F^T = B B^T up to
     // the dropped singular values below eps sigma_1), which leaves the PBH singular values
     // unchanged and makes the per-mode work O(n^2 r).
-    const Eigen::BDCSVD<Eigen::MatrixXd> svd(b, Eigen::ComputeThinU);
-    const Eigen::VectorXd sv = svd.singularValues();
+    const linalg::ThinSvd svd = linalg::thin_svd(b);
+    const Eigen::VectorXd& sv = svd.s;
     if (b.cols() >= n && sv(n - 1) > 100.0 * result.threshold) return result;
     Eigen::Index rank = 0;
     while (rank < sv.size() && sv(rank) > std::numeric_limits<double>::epsilon() * sv(0)) ++rank;
     if (rank < b.cols()) {
-      const Eigen::MatrixXd f = svd.matrixU().leftCols(rank) * sv.head(rank).asDiagonal();
+      const Eigen::MatrixXd f = svd.U.leftCols(rank) * sv.head(rank).asDiagonal();
       return compressed(a, f, only_unstable, tol, result.threshold);
     }
   }

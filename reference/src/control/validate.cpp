@@ -1,8 +1,8 @@
 #include "validate.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include "walters/error.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <limits>
 
@@ -59,9 +59,8 @@ void require_r_spd(std::string_view ref, const Eigen::MatrixXd& r) {
     throw r_not_positive_definite_error(ref, "R not symmetric positive definite",
                                         "||R - R^T||_F = " + fmt(asym) + " > " +
                                             fmt(symmetry_tol) + " ||R||_F");
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetric_part(r),
-                                                           Eigen::EigenvaluesOnly);
-  const double lo = eig.eigenvalues().minCoeff(), hi = eig.eigenvalues().maxCoeff();
+  const Eigen::VectorXd eig = linalg::symmetric_eigenvalues(r);
+  const double lo = eig.minCoeff(), hi = eig.maxCoeff();
   const double floor =
       static_cast<double>(r.rows()) * std::numeric_limits<double>::epsilon() * std::abs(hi);
   if (!(lo > floor) || !(hi > 0.0))
@@ -79,9 +78,8 @@ void require_q_symmetric(std::string_view ref, const Eigen::MatrixXd& q) {
 }
 
 void require_q_psd(std::string_view ref, const Eigen::MatrixXd& q) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetric_part(q),
-                                                           Eigen::EigenvaluesOnly);
-  const double lo = eig.eigenvalues().minCoeff(), hi = eig.eigenvalues().maxCoeff();
+  const Eigen::VectorXd eig = linalg::symmetric_eigenvalues(q);
+  const double lo = eig.minCoeff(), hi = eig.maxCoeff();
   const double floor = -1e-12 * std::max(hi, 0.0);
   if (lo < floor)
     throw q_not_positive_semidefinite_error(ref, "Q not positive semidefinite",

@@ -1,4 +1,5 @@
 #include "walters/towed/modal_control.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include "walters/control/bryson.hpp"
 #include "walters/control/frequency_response.hpp"
@@ -6,7 +7,6 @@
 #include "walters/control/stabilisability.hpp"
 #include "walters/error.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -65,15 +65,15 @@ Eigen::VectorXcd gust_to_w_response(const Eigen::MatrixXd& A, const Eigen::Vecto
 
 FlexibleMode flexible_mode(const Eigen::MatrixXd& A, const Eigen::VectorXd& L,
                            const BrysonMaxima& x) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+  const linalg::EigenDecomposition es = linalg::eigen_decomposition(A);
   const Eigen::VectorXd scale = (Eigen::VectorXd(6) << x.u, x.w, x.theta, x.q, x.delta, x.nu).finished();
   // Share of each eigenvector (scaled by the maxima) in delta and nu.
-  const Eigen::Index n = es.eigenvalues().size();
+  const Eigen::Index n = es.values.size();
   std::vector<double> share(static_cast<std::size_t>(n), -1.0);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const auto lam = es.eigenvalues()(i);
+    const auto lam = es.values(i);
     if (lam.imag() < -1e-9 * std::abs(lam)) continue; // one of each conjugate pair
-    Eigen::VectorXcd v = es.eigenvectors().col(i);
+    Eigen::VectorXcd v = es.vectors.col(i);
     for (int j = 0; j < 6; ++j) v(j) /= scale(j);
     share[static_cast<std::size_t>(i)] = (std::norm(v(4)) + std::norm(v(5))) / v.squaredNorm();
   }
@@ -82,7 +82,7 @@ FlexibleMode flexible_mode(const Eigen::MatrixXd& A, const Eigen::VectorXd& L,
     throw domain_error("Eq. (3.75)", "flexible mode: no eigenvalue found");
   const auto i1 = static_cast<Eigen::Index>(first - share.begin());
   FlexibleMode mode;
-  mode.eigenvalue = es.eigenvalues()(i1);
+  mode.eigenvalue = es.values(i1);
   if (std::abs(mode.eigenvalue.imag()) > 1e-9 * std::abs(mode.eigenvalue)) {
     mode.frequency = std::abs(mode.eigenvalue);
     mode.damping = -mode.eigenvalue.real() / mode.frequency;
@@ -91,7 +91,7 @@ FlexibleMode flexible_mode(const Eigen::MatrixXd& A, const Eigen::VectorXd& L,
     double best = -1.0;
     Eigen::Index i2 = -1;
     for (Eigen::Index i = 0; i < n; ++i) {
-      const auto lam = es.eigenvalues()(i);
+      const auto lam = es.values(i);
       if (i == i1 || std::abs(lam.imag()) > 1e-9 * std::abs(lam)) continue;
       if (share[static_cast<std::size_t>(i)] > best) {
         best = share[static_cast<std::size_t>(i)];
@@ -99,7 +99,7 @@ FlexibleMode flexible_mode(const Eigen::MatrixXd& A, const Eigen::VectorXd& L,
       }
     }
     if (i2 < 0) throw domain_error("Eq. (3.75)", "flexible mode: an isolated real root");
-    const double l1 = mode.eigenvalue.real(), l2 = es.eigenvalues()(i2).real();
+    const double l1 = mode.eigenvalue.real(), l2 = es.values(i2).real();
     mode.frequency = std::sqrt(std::abs(l1 * l2));
     mode.damping = -(l1 + l2) / (2.0 * mode.frequency);
   }

@@ -1,8 +1,8 @@
 #include "walters/towed/spring_stiffness.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include "walters/error.hpp"
 
-#include <Eigen/Eigenvalues>
 
 namespace walters::towed {
 
@@ -33,7 +33,7 @@ Eigen::Matrix4d rigid_body_matrix(const MassProperties& body, const SteadyFlight
 
 std::complex<double> short_period_eigenvalue(const Eigen::Matrix4d& A4) {
   if (!A4.allFinite()) throw domain_error(eq, "rigid-body matrix must be finite");
-  const Eigen::Vector4cd ev = Eigen::EigenSolver<Eigen::Matrix4d>(A4, false).eigenvalues();
+  const Eigen::VectorXcd ev = linalg::eigenvalues(Eigen::MatrixXd(A4));
   std::complex<double> best{0.0, 0.0};
   for (int i = 0; i < 4; ++i)
     if (ev(i).imag() > best.imag()) best = ev(i);

@@ -3,9 +3,9 @@
 /// \brief Continuous Lyapunov equation \f$F^T X + X F + W = 0\f$, the linear step of the
 ///        Newton (Kleinman) iteration for the CARE of Section 3.3.3.
 ///
-/// Method: Bartels–Stewart on the complex Schur form \f$F = U T U^*\f$; the transformed
-/// equation \f$T^* Y + Y T = -U^* W U\f$ is solved column by column by forward substitution
-/// (\f$T^*\f$ is lower triangular). Tests: tests/control/test_lyapunov.cpp.
+/// Method: Bartels–Stewart on the real Schur form \f$F = U T U^T\f$ (LAPACK `dgees`); the
+/// transformed equation \f$T^T Y + Y T = -U^T W U\f$ is solved by LAPACK's quasi-triangular
+/// Sylvester solver `dtrsyl`. Tests: tests/control/test_numerics.cpp.
 
 #include <Eigen/Dense>
 

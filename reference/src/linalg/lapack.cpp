@@ -1,0 +1,237 @@
+#include "walters/linalg/lapack.hpp"
+
+#include "walters/error.hpp"
+
+#include <complex>
+#define lapack_complex_float std::complex<float>
+#define lapack_complex_double std::complex<double>
+#include <lapacke.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace walters::linalg {
+
+lapack_error::lapack_error(std::string_view routine, int info, std::string_view meaning)
+    : std::runtime_error("LAPACK " + std::string(routine) + ": info = " + std::to_string(info) +
+                         " (" + std::string(meaning) + ")"),
+      routine_(routine), info_(info) {}
+
+namespace {
+
+std::string where(Eigen::Index i, Eigen::Index j) {
+  return "(" + std::to_string(i) + ", " + std::to_string(j) + ")";
+}
+
+template <class Matrix>
+void require_finite(std::string_view fn, std::string_view name, const Matrix& a) {
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i)
+      if (!std::isfinite(std::abs(a(i, j))))
+        throw domain_error(fn, std::string(name) + " must be finite, got " +
+                                   format_value(std::abs(a(i, j))) + " at " + where(i, j));
+}
+
+template <class Matrix>
+void require_square(std::string_view fn, std::string_view name, const Matrix& a) {
+  if (a.rows() == 0 || a.rows() != a.cols())
+    throw domain_error(fn, std::string(name) + " must be square and non-empty, got " +
+                               std::to_string(a.rows()) + "x" + std::to_string(a.cols()));
+  require_finite(fn, name, a);
+}
+
+lapack_int as_int(Eigen::Index n) { return static_cast<lapack_int>(n); }
+
+void check_info(const char* routine, lapack_int info, const char* positive_meaning) {
+  if (info < 0) throw lapack_error(routine, static_cast<int>(info), "illegal argument (a library bug)");
+  if (info > 0) throw lapack_error(routine, static_cast<int>(info), positive_meaning);
+}
+
+lapack_logical select_open_left(const double* re, const double* /*im*/) { return *re < 0.0; }
+lapack_logical select_inside_unit(const double* re, const double* im) {
+  return std::hypot(*re, *im) < 1.0;
+}
+
+} // namespace
+
+Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a) {
+  require_square("linalg::eigenvalues", "A", a);
+  Eigen::MatrixXd w = a;
+  const lapack_int n = as_int(a.rows());
+  Eigen::VectorXd wr(n), wi(n);
+  const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', n, w.data(), n, wr.data(),
+                                        wi.data(), nullptr, 1, nullptr, 1);
+  check_info("dgeev", info, "QR iteration failed to converge");
+  Eigen::VectorXcd out(n);
+  for (lapack_int i = 0; i < n; ++i) out(i) = {wr(i), wi(i)};
+  return out;
+}
+
+Eigen::VectorXcd complex_eigenvalues(const Eigen::MatrixXcd& a) {
+  require_square("linalg::complex_eigenvalues", "A", a);
+  Eigen::MatrixXcd w = a;
+  const lapack_int n = as_int(a.rows());
+  Eigen::VectorXcd out(n);
+  const lapack_int info = LAPACKE_zgeev(LAPACK_COL_MAJOR, 'N', 'N', n, w.data(), n, out.data(),
+                                        nullptr, 1, nullptr, 1);
+  check_info("zgeev", info, "QR iteration failed to converge");
+  return out;
+}
+
+EigenDecomposition eigen_decomposition(const Eigen::MatrixXd& a) {
+  require_square("linalg::eigen_decomposition", "A", a);
+  Eigen::MatrixXd w = a;
+  const lapack_int n = as_int(a.rows());
+  Eigen::VectorXd wr(n), wi(n);
+  Eigen::MatrixXd vr(n, n);
+  const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, w.data(), n, wr.data(),
+                                        wi.data(), nullptr, 1, vr.data(), n);
+  check_info("dgeev", info, "QR iteration failed to converge");
+  EigenDecomposition out{Eigen::VectorXcd(n), Eigen::MatrixXcd(n, n)};
+  for (lapack_int j = 0; j < n;) {
+    if (wi(j) == 0.0) {
+      out.values(j) = wr(j);
+      out.vectors.col(j) = vr.col(j).cast<std::complex<double>>();
+      ++j;
+    } else { // columns j, j+1 hold the real and imaginary parts of the pair's vector
+      out.values(j) = {wr(j), wi(j)};
+      out.values(j + 1) = {wr(j + 1), wi(j + 1)};
+      for (lapack_int i = 0; i < n; ++i) {
+        out.vectors(i, j) = {vr(i, j), vr(i, j + 1)};
+        out.vectors(i, j + 1) = {vr(i, j), -vr(i, j + 1)};
+      }
+      j += 2;
+    }
+  }
+  return out;
+}
+
+Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& a) {
+  require_square("linalg::symmetric_eigenvalues", "A", a);
+  Eigen::MatrixXd w = 0.5 * (a + a.transpose());
+  const lapack_int n = as_int(a.rows());
+  Eigen::VectorXd out(n);
+  const lapack_int info = LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'N', 'L', n, w.data(), n, out.data());
+  check_info("dsyevd", info, "eigenvalue iteration failed to converge");
+  return out;
+}
+
+Eigen::VectorXd singular_values(const Eigen::MatrixXd& a) {
+  require_finite("linalg::singular_values", "A", a);
+  if (a.size() == 0) return Eigen::VectorXd(0);
+  Eigen::MatrixXd w = a;
+  const lapack_int m = as_int(a.rows()), n = as_int(a.cols());
+  Eigen::VectorXd s(std::min(m, n));
+  const lapack_int info =
+      LAPACKE_dgesdd(LAPACK_COL_MAJOR, 'N', m, n, w.data(), m, s.data(), nullptr, 1, nullptr, 1);
+  check_info("dgesdd", info, "bidiagonal SVD failed to converge");
+  return s;
+}
+
+Eigen::VectorXd complex_singular_values(const Eigen::MatrixXcd& a) {
+  require_finite("linalg::complex_singular_values", "A", a);
+  if (a.size() == 0) return Eigen::VectorXd(0);
+  Eigen::MatrixXcd w = a;
+  const lapack_int m = as_int(a.rows()), n = as_int(a.cols());
+  Eigen::VectorXd s(std::min(m, n));
+  const lapack_int info =
+      LAPACKE_zgesdd(LAPACK_COL_MAJOR, 'N', m, n, w.data(), m, s.data(), nullptr, 1, nullptr, 1);
+  check_info("zgesdd", info, "bidiagonal SVD failed to converge");
+  return s;
+}
+
+ThinSvd thin_svd(const Eigen::MatrixXd& a) {
+  require_finite("linalg::thin_svd", "A", a);
+  if (a.size() == 0)
+    throw domain_error("linalg::thin_svd", "A must be non-empty, got " + std::to_string(a.rows()) +
+                                               "x" + std::to_string(a.cols()));
+  Eigen::MatrixXd w = a;
+  const lapack_int m = as_int(a.rows()), n = as_int(a.cols()), k = std::min(m, n);
+  ThinSvd out{Eigen::MatrixXd(m, k), Eigen::VectorXd(k), Eigen::MatrixXd(n, k)};
+  Eigen::MatrixXd vt(k, n);
+  const lapack_int info = LAPACKE_dgesdd(LAPACK_COL_MAJOR, 'S', m, n, w.data(), m, out.s.data(),
+                                         out.U.data(), m, vt.data(), k);
+  check_info("dgesdd", info, "bidiagonal SVD failed to converge");
+  out.V = vt.transpose();
+  return out;
+}
+
+Hessenberg hessenberg(const Eigen::MatrixXd& a) {
+  require_square("linalg::hessenberg", "A", a);
+  const lapack_int n = as_int(a.rows());
+  Hessenberg out{a, Eigen::MatrixXd()};
+  Eigen::VectorXd tau(std::max<lapack_int>(n - 1, 1));
+  check_info("dgehrd", LAPACKE_dgehrd(LAPACK_COL_MAJOR, n, 1, n, out.H.data(), n, tau.data()),
+             "unexpected positive info");
+  out.Q = out.H;
+  check_info("dorghr", LAPACKE_dorghr(LAPACK_COL_MAJOR, n, 1, n, out.Q.data(), n, tau.data()),
+             "unexpected positive info");
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 2; i < n; ++i) out.H(i, j) = 0.0;
+  return out;
+}
+
+Eigen::Index rank(const Eigen::MatrixXd& a, double tol) {
+  if (std::isnan(tol))
+    throw domain_error("linalg::rank", "tol must be >= 0 (or negative for the default), got nan");
+  const Eigen::VectorXd s = singular_values(a);
+  if (s.size() == 0 || s(0) == 0.0) return 0;
+  const double t = tol >= 0.0 ? tol
+                              : static_cast<double>(std::max(a.rows(), a.cols())) *
+                                    std::numeric_limits<double>::epsilon();
+  return (s.array() > t * s(0)).count();
+}
+
+RealSchur ordered_real_schur(const Eigen::MatrixXd& m, SchurSelect select) {
+  require_square("linalg::ordered_real_schur", "M", m);
+  const lapack_int n = as_int(m.rows());
+  RealSchur out{Eigen::MatrixXd(n, n), m, Eigen::VectorXcd(n), 0};
+  Eigen::VectorXd wr(n), wi(n);
+  lapack_int sdim = 0;
+  LAPACK_D_SELECT2 fn = select == SchurSelect::open_left     ? select_open_left
+                        : select == SchurSelect::inside_unit ? select_inside_unit
+                                                             : nullptr;
+  const lapack_int info =
+      LAPACKE_dgees(LAPACK_COL_MAJOR, 'V', fn ? 'S' : 'N', fn, n, out.T.data(), n, &sdim,
+                    wr.data(), wi.data(), out.U.data(), n);
+  if (info == n + 1)
+    throw lapack_error("dgees", static_cast<int>(info),
+                       "eigenvalues could not be reordered: a swap was too ill-conditioned");
+  if (info == n + 2)
+    throw lapack_error("dgees", static_cast<int>(info),
+                       "after reordering, rounding changed which eigenvalues satisfy the selection");
+  check_info("dgees", info, "QR iteration failed to converge");
+  for (lapack_int i = 0; i < n; ++i) out.values(i) = {wr(i), wi(i)};
+  out.selected = sdim;
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 2; i < n; ++i) out.T(i, j) = 0.0;
+  return out;
+}
+
+Eigen::MatrixXd solve_sylvester_quasi_triangular(const Eigen::MatrixXd& ta,
+                                                 const Eigen::MatrixXd& tb,
+                                                 const Eigen::MatrixXd& c, bool transpose_a,
+                                                 bool transpose_b, int sign, double& scale) {
+  constexpr std::string_view fn = "linalg::solve_sylvester_quasi_triangular";
+  require_square(fn, "TA", ta);
+  require_square(fn, "TB", tb);
+  require_finite(fn, "C", c);
+  if (c.rows() != ta.rows() || c.cols() != tb.rows())
+    throw domain_error(fn, "C must be " + std::to_string(ta.rows()) + "x" +
+                               std::to_string(tb.rows()) + ", got " + std::to_string(c.rows()) +
+                               "x" + std::to_string(c.cols()));
+  if (sign != 1 && sign != -1)
+    throw domain_error(fn, "sign must be +1 or -1, got " + std::to_string(sign));
+  Eigen::MatrixXd x = c;
+  const lapack_int m = as_int(ta.rows()), n = as_int(tb.rows());
+  const lapack_int info =
+      LAPACKE_dtrsyl(LAPACK_COL_MAJOR, transpose_a ? 'T' : 'N', transpose_b ? 'T' : 'N', sign, m,
+                     n, ta.data(), m, tb.data(), n, x.data(), m, &scale);
+  check_info("dtrsyl", info, "TA and -sign TB have close eigenvalues; perturbed values were used");
+  return x;
+}
+
+} // namespace walters::linalg
