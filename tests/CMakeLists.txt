@@ -33,6 +33,10 @@ foreach(topic IN LISTS topics)
   walters_add_boost_test_program(unit_${topic} unit.${topic} unit ${sources_${topic}})
 endforeach()
 
+# SLICOT (libslicot-dev) as an independent reference for the CARE and Lyapunov solvers.
+find_library(WALTERS_SLICOT_LIBRARY slicot REQUIRED)
+target_link_libraries(unit_control PRIVATE "${WALTERS_SLICOT_LIBRARY}")
+
 # The installed CMake package works for a downstream project (label `package`).
 add_test(NAME package.find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
