@@ -1,0 +1,74 @@
+#include "walters/control/kalman.hpp"
+
+#include "walters/control/care.hpp"
+#include "walters/control/stabilisability.hpp"
+#include "walters/control/synthesis_errors.hpp"
+#include "validate.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <limits>
+
+namespace walters::control {
+
+namespace {
+void require_psd(const char* ref, const char* name, const Eigen::MatrixXd& m, bool definite) {
+  const double asym = (m - m.transpose()).norm();
+  if (asym > detail::symmetry_tol * m.norm())
+    throw covariance_error(ref, std::string(name) + " not symmetric",
+                           "||" + std::string(name) + " - " + name + "^T||_F = " + detail::fmt(asym) + " > " +
+                               detail::fmt(detail::symmetry_tol) + " ||" + name + "||_F");
+  const Eigen::VectorXd ev =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(detail::symmetric_part(m), Eigen::EigenvaluesOnly).eigenvalues();
+  const double hi = ev.maxCoeff(), lo = ev.minCoeff();
+  const double eps = std::numeric_limits<double>::epsilon();
+  if (definite) {
+    const double floor = static_cast<double>(m.rows()) * eps * std::abs(hi);
+    if (!(lo > floor) || !(hi > 0.0))
+      throw covariance_error(ref, std::string(name) + " not positive definite",
+                             "smallest eigenvalue of " + std::string(name) + " is " + detail::fmt(lo) +
+                                 ", need > p eps lambda_max = " + detail::fmt(floor));
+  } else if (lo < -1e-12 * std::max(hi, 0.0)) {
+    throw covariance_error(ref, std::string(name) + " not positive semidefinite",
+                           "smallest eigenvalue of " + std::string(name) + " is " + detail::fmt(lo) + ", need >= -1e-12 lambda_max");
+  }
+}
+} // namespace
+
+KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Eigen::MatrixXd& c,
+                    const Eigen::MatrixXd& w, const Eigen::MatrixXd& v) {
+  constexpr const char* ref = "Section 6.2 Kalman filter";
+  detail::require_nonempty_square(ref, "A", a);
+  const Eigen::Index n = a.rows();
+  if (g.rows() != n || g.cols() == 0)
+    throw dimension_error(ref, "mismatched shapes", "G must be " + std::to_string(n) + "xq with q >= 1, got " + detail::shape(g));
+  if (c.cols() != n || c.rows() == 0)
+    throw dimension_error(ref, "mismatched shapes", "C must be px" + std::to_string(n) + " with p >= 1, got " + detail::shape(c));
+  detail::require_shape(ref, "W", w, g.cols(), g.cols());
+  detail::require_shape(ref, "V", v, c.rows(), c.rows());
+  detail::require_finite(ref, "A", a);
+  detail::require_finite(ref, "G", g);
+  detail::require_finite(ref, "C", c);
+  detail::require_finite(ref, "W", w);
+  detail::require_finite(ref, "V", v);
+  require_psd(ref, "V", v, true);
+  require_psd(ref, "W", w, false);
+  const PbhResult det = pbh_observability(a, c, true);
+  if (!det.passed)
+    throw not_detectable_error(ref, "(A, C) not detectable",
+                               "mode lambda = " + detail::fmt(det.failing.front().eigenvalue) +
+                                   " is unobservable (sigma_min = " + detail::fmt(det.failing.front().sigma_min) +
+                                   " <= " + detail::fmt(det.threshold) + ") and not asymptotically stable");
+  const Eigen::MatrixXd gwg = detail::symmetric_part(g * detail::symmetric_part(w) * g.transpose());
+  CareOptions opts;
+  opts.require_detectable = false; // (A, G W^1/2) need only have no uncontrollable mode on the axis
+  const CareSolution dual = solve_care(a.transpose(), c.transpose(), gwg, detail::symmetric_part(v), opts);
+  KalmanResult out;
+  out.P = detail::symmetric_part(dual.K);
+  out.L = Eigen::LLT<Eigen::MatrixXd>(detail::symmetric_part(v)).solve(c * out.P).transpose();
+  out.estimator_poles = Eigen::EigenSolver<Eigen::MatrixXd>(a - out.L * c, false).eigenvalues();
+  out.relative_residual = dual.relative_residual;
+  return out;
+}
+
+} // namespace walters::control

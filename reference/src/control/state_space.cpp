@@ -1,0 +1,123 @@
+#include "walters/control/state_space.hpp"
+
+#include "walters/control/lyapunov.hpp"
+#include "walters/control/synthesis_errors.hpp"
+#include "validate.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <string>
+
+namespace walters::control {
+
+namespace {
+void check_system(const char* ref, const std::string& name, const StateSpace& s, bool allow_static) {
+  if ((!allow_static || s.A.size() != 0) && (s.A.rows() == 0 || s.A.rows() != s.A.cols()))
+    throw dimension_error(ref, "mismatched shapes",
+                          name + ".A must be square and non-empty, got " + detail::shape(s.A));
+  const Eigen::Index n = s.A.rows();
+  const Eigen::Index m = s.D.cols(), p = s.D.rows();
+  if (m == 0 || p == 0)
+    throw dimension_error(ref, "mismatched shapes", name + ".D must have at least one row and column, got " +
+                                                        detail::shape(s.D));
+  detail::require_shape(ref, name + ".B", s.B, n, m);
+  detail::require_shape(ref, name + ".C", s.C, p, n);
+  detail::require_finite(ref, name + ".A", s.A);
+  detail::require_finite(ref, name + ".B", s.B);
+  detail::require_finite(ref, name + ".C", s.C);
+  detail::require_finite(ref, name + ".D", s.D);
+}
+} // namespace
+
+void check_state_space(const char* reference, const char* name, const StateSpace& sys) {
+  check_system(reference, name, sys, false);
+}
+
+StateSpace close_loop(const StateSpace& plant, const StateSpace& controller, Eigen::Index inputs_w,
+                      Eigen::Index outputs_z) {
+  constexpr const char* ref = "Section 6.2 closed loop";
+  check_system(ref, "plant", plant, false);
+  check_system(ref, "controller", controller, true);
+  const Eigen::Index n = plant.A.rows(), nk = controller.A.rows();
+  const Eigen::Index mw = inputs_w, pz = outputs_z;
+  const Eigen::Index mu = plant.B.cols() - mw, py = plant.C.rows() - pz;
+  if (mw < 0 || pz < 0 || mu < 1 || py < 1)
+    throw dimension_error(ref, "mismatched shapes",
+                          "inputs_w must be in [0, " + std::to_string(plant.B.cols() - 1) + "] and outputs_z in [0, " +
+                              std::to_string(plant.C.rows() - 1) + "], got " + std::to_string(inputs_w) + ", " +
+                              std::to_string(outputs_z));
+  if (controller.D.rows() != mu || controller.D.cols() != py)
+    throw dimension_error(ref, "mismatched shapes",
+                          "controller must map " + std::to_string(py) + " outputs to " + std::to_string(mu) +
+                              " inputs, got D " + detail::shape(controller.D));
+  const Eigen::MatrixXd bw = plant.B.leftCols(mw), bu = plant.B.rightCols(mu);
+  const Eigen::MatrixXd cz = plant.C.topRows(pz), cy = plant.C.bottomRows(py);
+  const Eigen::MatrixXd dzw = plant.D.topLeftCorner(pz, mw), dzu = plant.D.topRightCorner(pz, mu);
+  const Eigen::MatrixXd dyw = plant.D.bottomLeftCorner(py, mw), dyu = plant.D.bottomRightCorner(py, mu);
+  const Eigen::MatrixXd& dk = controller.D;
+  const Eigen::MatrixXd ill = Eigen::MatrixXd::Identity(mu, mu) - dk * dyu;
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(ill);
+  if (!lu.isInvertible() || lu.rcond() < 1e-12)
+    throw convergence_error(ref, "ill-posed loop", "I - D_K D_22 is singular (rcond " + detail::fmt(lu.rcond()) + ")");
+  const Eigen::MatrixXd ux = lu.solve(dk * cy), uk = lu.solve(controller.C), uw = lu.solve(dk * dyw);
+  const Eigen::MatrixXd yx = cy + dyu * ux, yk = dyu * uk, yw = dyw + dyu * uw;
+  StateSpace out;
+  out.A.resize(n + nk, n + nk);
+  out.A << plant.A + bu * ux, bu * uk, controller.B * yx, controller.A + controller.B * yk;
+  out.B.resize(n + nk, mw);
+  out.B << bw + bu * uw, controller.B * yw;
+  out.C.resize(pz, n + nk);
+  out.C << cz + dzu * ux, dzu * uk;
+  out.D = dzw + dzu * uw;
+  return out;
+}
+
+StateSpace plant_input_loop(const StateSpace& plant, const StateSpace& controller) {
+  constexpr const char* ref = "Section 6.2 loop at the plant input";
+  check_system(ref, "plant", plant, false);
+  check_system(ref, "controller", controller, true);
+  if (plant.D.cwiseAbs().maxCoeff() != 0.0)
+    throw dimension_error(ref, "plant not strictly proper",
+                          "plant.D must be zero, got max |D_ij| = " + detail::fmt(plant.D.cwiseAbs().maxCoeff()));
+  const Eigen::Index n = plant.A.rows(), nk = controller.A.rows(), m = plant.B.cols(), p = plant.C.rows();
+  if (controller.D.rows() != m || controller.D.cols() != p)
+    throw dimension_error(ref, "mismatched shapes",
+                          "controller must map " + std::to_string(p) + " outputs to " + std::to_string(m) +
+                              " inputs, got D " + detail::shape(controller.D));
+  StateSpace l;
+  l.A = Eigen::MatrixXd::Zero(n + nk, n + nk);
+  l.A.topLeftCorner(n, n) = plant.A;
+  l.A.bottomLeftCorner(nk, n) = controller.B * plant.C;
+  l.A.bottomRightCorner(nk, nk) = controller.A;
+  l.B = Eigen::MatrixXd::Zero(n + nk, m);
+  l.B.topRows(n) = plant.B;
+  l.C.resize(m, n + nk);
+  l.C << -controller.D * plant.C, -controller.C;
+  l.D = Eigen::MatrixXd::Zero(m, m);
+  return l;
+}
+
+Eigen::VectorXcd poles(const StateSpace& sys) {
+  constexpr const char* ref = "Section 6.2 poles";
+  detail::require_nonempty_square(ref, "A", sys.A);
+  detail::require_finite(ref, "A", sys.A);
+  return Eigen::EigenSolver<Eigen::MatrixXd>(sys.A, false).eigenvalues();
+}
+
+double h2_norm(const StateSpace& sys) {
+  constexpr const char* ref = "Section 6.2 H2 norm";
+  check_system(ref, "sys", sys, false);
+  if (sys.D.cwiseAbs().maxCoeff() != 0.0)
+    throw dimension_error(ref, "not strictly proper",
+                          "D must be zero for a finite H2 norm, got max |D_ij| = " + detail::fmt(sys.D.cwiseAbs().maxCoeff()));
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(sys.A, false).eigenvalues();
+  const double worst = ev.real().maxCoeff();
+  if (!(worst < 0.0))
+    throw unstable_system_error(ref, "system not stable",
+                                "largest real part of the eigenvalues of A is " + detail::fmt(worst) + ", need < 0");
+  const Eigen::MatrixXd p = solve_lyapunov(sys.A.transpose(), sys.B * sys.B.transpose());
+  const double t = (sys.C * p * sys.C.transpose()).trace();
+  return std::sqrt(std::max(t, 0.0));
+}
+
+} // namespace walters::control

@@ -1,0 +1,66 @@
+#include "walters/maglev/ride_comfort.hpp"
+
+#include "walters/error.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace walters::maglev {
+
+namespace {
+constexpr double two_pi = 2.0 * std::numbers::pi;
+// ISO 2631-1:1997 Table A.1, weighting W_k.
+constexpr double f1 = 0.4, f2 = 100.0, f3 = 12.5, f4 = 12.5, q4 = 0.63, f5 = 2.37, q5 = 0.91, f6 = 3.35, q6 = 0.91;
+const double q12 = 1.0 / std::sqrt(2.0);
+
+// (b2 s^2 + b1 s + b0) / (s^2 + a1 s + a0) in controllable canonical form.
+control::StateSpace biquad(double b2, double b1, double b0, double a1, double a0) {
+  control::StateSpace s;
+  s.A = (Eigen::MatrixXd(2, 2) << 0.0, 1.0, -a0, -a1).finished();
+  s.B = (Eigen::MatrixXd(2, 1) << 0.0, 1.0).finished();
+  s.C = (Eigen::MatrixXd(1, 2) << b0 - b2 * a0, b1 - b2 * a1).finished();
+  s.D = Eigen::MatrixXd::Constant(1, 1, b2);
+  return s;
+}
+
+// g2 after g1.
+control::StateSpace series(const control::StateSpace& g1, const control::StateSpace& g2) {
+  const Eigen::Index n1 = g1.A.rows(), n2 = g2.A.rows();
+  control::StateSpace s;
+  s.A = Eigen::MatrixXd::Zero(n1 + n2, n1 + n2);
+  s.A.topLeftCorner(n1, n1) = g1.A;
+  s.A.bottomLeftCorner(n2, n1) = g2.B * g1.C;
+  s.A.bottomRightCorner(n2, n2) = g2.A;
+  s.B.resize(n1 + n2, 1);
+  s.B << g1.B, g2.B * g1.D;
+  s.C.resize(1, n1 + n2);
+  s.C << g2.D * g1.C, g2.C;
+  s.D = g2.D * g1.D;
+  return s;
+}
+} // namespace
+
+std::complex<double> iso2631_wk(double f_hz) {
+  check::non_negative("ISO 2631-1 Annex A", "f_hz", f_hz);
+  const std::complex<double> s(0.0, two_pi * f_hz);
+  const double w1 = two_pi * f1, w2 = two_pi * f2, w3 = two_pi * f3, w4 = two_pi * f4, w5 = two_pi * f5,
+               w6 = two_pi * f6;
+  const auto hh = s * s / (s * s + w1 / q12 * s + w1 * w1);
+  const auto hl = w2 * w2 / (s * s + w2 / q12 * s + w2 * w2);
+  const auto ht = (1.0 + s / w3) / (1.0 + s / (q4 * w4) + s * s / (w4 * w4));
+  const auto hs = (1.0 + s / (q5 * w5) + s * s / (w5 * w5)) / (1.0 + s / (q6 * w6) + s * s / (w6 * w6));
+  return hh * hl * ht * hs;
+}
+
+control::StateSpace iso2631_wk_filter() {
+  const double w1 = two_pi * f1, w2 = two_pi * f2, w3 = two_pi * f3, w4 = two_pi * f4, w5 = two_pi * f5,
+               w6 = two_pi * f6;
+  const auto hl = biquad(0.0, 0.0, w2 * w2, w2 / q12, w2 * w2);
+  const auto hh = biquad(1.0, 0.0, 0.0, w1 / q12, w1 * w1);
+  const auto ht = biquad(0.0, w4 * w4 / w3, w4 * w4, w4 / q4, w4 * w4);
+  const double k = (w6 * w6) / (w5 * w5);
+  const auto hs = biquad(k, k * w5 / q5, k * w5 * w5, w6 / q6, w6 * w6);
+  return series(series(series(hl, hh), ht), hs);
+}
+
+} // namespace walters::maglev
