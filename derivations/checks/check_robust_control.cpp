@@ -83,9 +83,7 @@ BOOST_AUTO_TEST_CASE(hamiltonian_eigenvalue_at_a_singular_value) {
   const double gamma = std::abs(ctl::frequency_response(a, b, c, m1(0.0), w).values[0](0, 0));
   MatrixXd h(4, 4);
   h << a, b * b.transpose() / gamma, -c.transpose() * c / gamma, -a.transpose();
-  MatrixXd shifted = h;
   const Eigen::MatrixXcd m = h.cast<cd>() - cd(0.0, w0) * Eigen::MatrixXcd::Identity(4, 4);
   const double smin = Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(3);
   BOOST_TEST(smin <= 1e-12 * h.norm());
-  (void)shifted;
 }

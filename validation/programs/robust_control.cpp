@@ -40,7 +40,7 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 constexpr double deg = 180.0 / std::numbers::pi;
 constexpr double two_pi = 2.0 * std::numbers::pi;
-const double nan = std::numeric_limits<double>::quiet_NaN();
+const double not_a_number = std::numeric_limits<double>::quiet_NaN();
 
 std::string fmt(double v, int digits = 3) { return walters::audit::format_number(v, digits); }
 
@@ -74,7 +74,7 @@ struct Design {
   std::string name;
   ctl::StateSpace K;
   bool full_state = false;
-  double gamma = nan;
+  double gamma = not_a_number;
 };
 
 MatrixXd sqrt_diag(const MatrixXd& m) { return m.diagonal().cwiseSqrt().asDiagonal(); }
@@ -280,7 +280,7 @@ int main(int argc, char** argv) {
       const auto c = closed(k_plants[k], cw, d);
       const double re = max_real(c);
       r.k_worst_re = std::max(r.k_worst_re, re);
-      double pk = nan;
+      double pk = not_a_number;
       if (re < 0) {
         ++stable;
         const auto g = select(c, 0, 1, 0, 1);
@@ -499,7 +499,7 @@ int main(int argc, char** argv) {
       for (std::size_t fi = 0; fi < f_grid.size(); ++fi) {
         const auto c = closed(maglev_plant(f_grid[fi], surface), cz, d);
         const double re = max_real(c);
-        double pk = nan;
+        double pk = not_a_number;
         if (re < 0) {
           ++fstab;
           const auto g = select(c, 0, 1, 0, 1);
