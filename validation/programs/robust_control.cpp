@@ -13,6 +13,7 @@
 #include "towed_inputs.hpp"
 
 #include "walters/control/bryson.hpp"
+#include "walters/control/errors.hpp"
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/hinf.hpp"
 #include "walters/control/lqg.hpp"
@@ -337,9 +338,13 @@ int main(int argc, char** argv) {
     std::vector<std::vector<double>> lr;
     const MatrixXd w = MatrixXd::Identity(1, 1) * choices::towed_gust_intensity;
     for (double qq : {0.0, 1e0, 1e2, 1e4, 1e6, 1e8, 1e10}) {
-      const auto g = ctl::lqg_ltr(tp.A, tp.B, tp.Cs, tq, tr, tp.E, w, tp.V, qq);
-      const auto m = margins(tp, Design{"", g.controller, false});
-      lr.push_back({qq, m.worst_phase_margin_deg, m.worst_gain_lower, std::isinf(m.worst_gain_upper) ? 1e6 : m.worst_gain_upper});
+      try {
+        const auto g = ctl::lqg_ltr(tp.A, tp.B, tp.Cs, tq, tr, tp.E, w, tp.V, qq);
+        const auto m = margins(tp, Design{"", g.controller, false});
+        lr.push_back({qq, m.worst_phase_margin_deg, m.worst_gain_lower, std::isinf(m.worst_gain_upper) ? 1e6 : m.worst_gain_upper});
+      } catch (const ctl::control_error&) { // the filter CARE beyond working precision: no point
+        lr.push_back({qq, not_a_number, not_a_number, not_a_number});
+      }
     }
     audit.figure("robust_towed_ltr", "Section 6.2 (towed body): LQG/LTR phase and gain margins at the plant input against q",
                  {"q", "phase_margin_deg", "gain_lower", "gain_upper"}, lr,
