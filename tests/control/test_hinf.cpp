@@ -110,7 +110,7 @@ BOOST_AUTO_TEST_CASE(scalar_synthesis_known_gamma) {
     const auto r = ctl::hinf_synthesis(p, o);
     const double g = scalar_gamma_opt(a);
     BOOST_TEST(r.gamma == g, boost::test_tools::tolerance(1e-6));
-    BOOST_TEST(r.gamma_lower <= g);
+    BOOST_TEST(r.gamma_lower <= g * (1 + 1e-6)); // near the optimum the conditions are decided to ~1e-9
     // The achieved closed-loop norm is at most gamma (and no controller beats gamma_opt).
     const auto cl = ctl::close_loop(as_system(p), r.controller, 2, 2);
     const double achieved = ctl::hinf_norm(cl.A, cl.B, cl.C, cl.D);

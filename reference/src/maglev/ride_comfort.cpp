@@ -48,7 +48,7 @@ std::complex<double> iso2631_wk(double f_hz) {
   const auto hh = s * s / (s * s + w1 / q12 * s + w1 * w1);
   const auto hl = w2 * w2 / (s * s + w2 / q12 * s + w2 * w2);
   const auto ht = (1.0 + s / w3) / (1.0 + s / (q4 * w4) + s * s / (w4 * w4));
-  const auto hs = (1.0 + s / (q5 * w5) + s * s / (w5 * w5)) / (1.0 + s / (q6 * w6) + s * s / (w6 * w6));
+  const auto hs = (s * s + w5 / q5 * s + w5 * w5) / (s * s + w6 / q6 * s + w6 * w6);
   return hh * hl * ht * hs;
 }
 
@@ -58,8 +58,7 @@ control::StateSpace iso2631_wk_filter() {
   const auto hl = biquad(0.0, 0.0, w2 * w2, w2 / q12, w2 * w2);
   const auto hh = biquad(1.0, 0.0, 0.0, w1 / q12, w1 * w1);
   const auto ht = biquad(0.0, w4 * w4 / w3, w4 * w4, w4 / q4, w4 * w4);
-  const double k = (w6 * w6) / (w5 * w5);
-  const auto hs = biquad(k, k * w5 / q5, k * w5 * w5, w6 / q6, w6 * w6);
+  const auto hs = biquad(1.0, w5 / q5, w5 * w5, w6 / q6, w6 * w6);
   return series(series(series(hl, hh), ht), hs);
 }
 

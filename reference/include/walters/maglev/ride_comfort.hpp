@@ -7,8 +7,9 @@
 /// ISO 2631-1:1997, Annex A (normative), defines each weighting as the product of a band
 /// limitation \f$H_h H_l\f$ (second-order Butterworth high pass at \f$f_1\f$ and low pass at
 /// \f$f_2\f$), an acceleration–velocity transition \f$H_t = (1 + s/\omega_3)/(1 + s/(Q_4\omega_4)
-/// + s^2/\omega_4^2)\f$ and an upward step \f$H_s = (1 + s/(Q_5\omega_5) + s^2/\omega_5^2)/(1 +
-/// s/(Q_6\omega_6) + s^2/\omega_6^2)\f$, with the parameters of its Table A.1; for \f$W_k\f$:
+/// + s^2/\omega_4^2)\f$ and an upward step \f$H_s = (s^2 + \omega_5s/Q_5 + \omega_5^2)/(s^2 +
+/// \omega_6s/Q_6 + \omega_6^2)\f$ (gain \f$(f_5/f_6)^2\f$ at low and 1 at high frequency), with
+/// the parameters of its Table A.1 and overall gain \f$K = 1\f$; for \f$W_k\f$:
 /// \f$f_1 = 0.4\f$ Hz, \f$f_2 = 100\f$ Hz, \f$Q_1 = Q_2 = 1/\sqrt2\f$, \f$f_3 = f_4 = 12.5\f$ Hz,
 /// \f$Q_4 = 0.63\f$, \f$f_5 = 2.37\f$ Hz, \f$Q_5 = 0.91\f$, \f$f_6 = 3.35\f$ Hz, \f$Q_6 = 0.91\f$
 /// (the same values appear in ISO 8041). Derivation: \ref derivation_robust_control. Tests:
