@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <iostream>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -59,7 +60,7 @@ constexpr double maglev_attitude_density = 1e-4;        // rad/sqrt(Hz)
 constexpr double maglev_rate_density = 0.02 / deg;      // rad/s/sqrt(Hz)
 constexpr double maglev_track_intensity = 1e-4;         // ft^2/s, white z_T' (and z_T for design)
 constexpr double maglev_track_corner = two_pi * 0.05;   // rad/s, first-order track filter corner
-constexpr double ltr_q = 1e6;                           // LTR parameter of the comparison
+constexpr double ltr_q = 1e6; // LTR level: q ||B B^T|| = 1e6 ||E W E^T|| (ltr_parameter())
 constexpr double hinf_backoff = 1.1;                    // H-infinity design at 1.1 gamma_opt
 constexpr double k_design = 2742.0;                     // N m
 constexpr double f_design = 1.5;                        // Hz
@@ -115,6 +116,11 @@ ctl::LoopMargins margins(const Plant& p, const Design& d) {
   return ctl::loop_margins(ctl::plant_input_loop(plant, d.K));
 }
 
+// LTR parameter q of lqg_ltr() for a relative recovery level q_rel: q ||B B^T|| = q_rel ||E W E^T||.
+double ltr_parameter(const Plant& p, double w_intensity, double q_rel) {
+  return q_rel * w_intensity * (p.E * p.E.transpose()).norm() / (p.B * p.B.transpose()).norm();
+}
+
 // The four designs on one plant: LQR (full state), LQG, LQG/LTR, H-infinity (same Q, R; the
 // disturbance and sensor noise as in the LQG problem).
 std::vector<Design> designs(const Plant& p, const MatrixXd& q, const MatrixXd& r, double w_intensity, double& gamma_opt) {
@@ -123,7 +129,9 @@ std::vector<Design> designs(const Plant& p, const MatrixXd& q, const MatrixXd& r
   out.push_back({"LQR", static_gain(reg.G), true});
   const MatrixXd w = MatrixXd::Identity(p.E.cols(), p.E.cols()) * w_intensity;
   out.push_back({"LQG", ctl::lqg(p.A, p.B, p.Cs, q, r, p.E, w, p.V).controller, false});
-  out.push_back({"LTR", ctl::lqg_ltr(p.A, p.B, p.Cs, q, r, p.E, w, p.V, choices::ltr_q).controller, false});
+  std::cerr << "  LQR, LQG done\n";
+  out.push_back({"LTR", ctl::lqg_ltr(p.A, p.B, p.Cs, q, r, p.E, w, p.V, ltr_parameter(p, w_intensity, choices::ltr_q)).controller, false});
+  std::cerr << "  LTR done\n";
   ctl::GeneralizedPlant gp;
   const Eigen::Index n = p.A.rows(), m = p.B.cols(), nd = p.E.cols(), ns = p.Cs.rows();
   gp.A = p.A;
@@ -208,7 +216,9 @@ int main(int argc, char** argv) {
   const Plant tp = towed_plant(choices::k_design);
   const MatrixXd cw = (MatrixXd(1, 6) << 0, 1, 0, 0, 0, 0).finished();
   double t_gamma = 0.0;
+  std::cerr << "towed designs\n";
   const std::vector<Design> td = designs(tp, tq, tr, choices::towed_gust_intensity, t_gamma);
+  std::cerr << "towed designs done\n";
   const auto fm = tw::flexible_mode(tp.A, tp.E, bm);
   const double wf = fm.frequency;
 
@@ -321,7 +331,7 @@ int main(int argc, char** argv) {
               "phase margin at the plant input: LQR " + fmt(lqr.pm) + " deg (>= 60 guaranteed), LQG " + fmt(lqg.pm) +
                   " deg: the observer removes the LQR guarantee (Doyle 1978)");
   audit.claim("S6.2/towed/ltr-phase-recovery", ltr.pm >= 0.9 * lqr.pm, ltr.pm / lqr.pm, "walters::control::lqg_ltr",
-              "LTR (q = " + fmt(choices::ltr_q) + ") phase margin " + fmt(ltr.pm) + " deg against LQR " + fmt(lqr.pm) +
+              "LTR (q ||BB^T|| = " + fmt(choices::ltr_q) + " ||E W E^T||) phase margin " + fmt(ltr.pm) + " deg against LQR " + fmt(lqr.pm) +
                   " deg: ratio " + fmt(ltr.pm / lqr.pm) + " (claim: at least 0.9)");
   const char* names[4] = {"lqr", "lqg", "ltr", "hinf"};
   for (int i = 0; i < 4; ++i)
@@ -339,15 +349,15 @@ int main(int argc, char** argv) {
     const MatrixXd w = MatrixXd::Identity(1, 1) * choices::towed_gust_intensity;
     for (double qq : {0.0, 1e0, 1e2, 1e4, 1e6, 1e8, 1e10}) {
       try {
-        const auto g = ctl::lqg_ltr(tp.A, tp.B, tp.Cs, tq, tr, tp.E, w, tp.V, qq);
+        const auto g = ctl::lqg_ltr(tp.A, tp.B, tp.Cs, tq, tr, tp.E, w, tp.V, ltr_parameter(tp, choices::towed_gust_intensity, qq));
         const auto m = margins(tp, Design{"", g.controller, false});
         lr.push_back({qq, m.worst_phase_margin_deg, m.worst_gain_lower, std::isinf(m.worst_gain_upper) ? 1e6 : m.worst_gain_upper});
       } catch (const ctl::control_error&) { // the filter CARE beyond working precision: no point
         lr.push_back({qq, not_a_number, not_a_number, not_a_number});
       }
     }
-    audit.figure("robust_towed_ltr", "Section 6.2 (towed body): LQG/LTR phase and gain margins at the plant input against q",
-                 {"q", "phase_margin_deg", "gain_lower", "gain_upper"}, lr,
+    audit.figure("robust_towed_ltr", "Section 6.2 (towed body): LQG/LTR phase and gain margins at the plant input against the relative LTR level q",
+                 {"q_relative", "phase_margin_deg", "gain_lower", "gain_upper"}, lr,
                  "set logscale x\nset xlabel 'LTR parameter q (q = 0 plotted at the left edge)'\nset ylabel 'phase margin (deg)'\n"
                  "plot data u ($1 > 0 ? $1 : 1e-1):2 w lp t 'worst phase margin, LQG/LTR', " +
                      std::to_string(lqr.pm) + " w l dt 2 t 'LQR'");
@@ -434,6 +444,7 @@ int main(int argc, char** argv) {
     const Plant mp = maglev_plant(choices::f_design, surface);
     MatrixXd q, r;
     maglev_weights(mp.B.cols(), q, r);
+    std::cerr << "maglev designs " << s << "\n";
     const std::vector<Design> md = designs(mp, q, r, choices::maglev_track_intensity, m_gamma[s]);
     // Evaluation plant with the track filter: states [x; z_T], input white n_t, z_T' = -a z_T + n_t.
     const auto with_track = [&](const Plant& p) {

@@ -119,8 +119,12 @@ constexpr const char* synth_ref = "Section 6.2 H-infinity synthesis";
 // [A, -S; -Q, -A^T]; throws gamma_not_attainable_error naming `which` when it does not exist.
 MatrixXd riccati(const MatrixXd& a, const MatrixXd& s, const MatrixXd& q, const std::string& which, double gamma) {
   const Eigen::Index n = a.rows();
+  // X = alpha X~ (alpha a power of two): X~ solves the equation with alpha S and Q / alpha, whose
+  // off-diagonal Hamiltonian blocks then have equal norms.
+  const double sn = s.norm(), qn = q.norm();
+  const double alpha = (sn > 0.0 && qn > 0.0) ? std::exp2(std::round(0.5 * std::log2(qn / sn))) : 1.0;
   MatrixXd h(2 * n, 2 * n);
-  h << a, -s, -q, -a.transpose();
+  h << a, -alpha * s, -q / alpha, -a.transpose();
   const OrderedSchur sch = stable_ordered_schur(h);
   const std::string at = " at gamma = " + detail::fmt(gamma);
   if (sch.stable != n || sch.min_abs_real <= 1e-9 * h.norm())
@@ -133,7 +137,7 @@ MatrixXd riccati(const MatrixXd& a, const MatrixXd& s, const MatrixXd& q, const 
     throw gamma_not_attainable_error(synth_ref, which + " stable subspace is not a graph",
                                      "rcond(U11) = " + detail::fmt(rc) + at);
   MatrixXd x = u11.transpose().partialPivLu().solve(u21.transpose()).transpose();
-  x = detail::symmetric_part(x);
+  x = alpha * detail::symmetric_part(x);
   const MatrixXd res = a.transpose() * x + x * a - x * s * x + q;
   const double den = q.norm() + 2.0 * a.norm() * x.norm() + s.norm() * x.squaredNorm();
   if (den > 0.0 && res.norm() > 1e-8 * den)

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cmath>
 #include <limits>
 
 namespace walters::control {
@@ -62,9 +63,16 @@ KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Ei
   const Eigen::MatrixXd gwg = detail::symmetric_part(g * detail::symmetric_part(w) * g.transpose());
   CareOptions opts;
   opts.require_detectable = false; // (A, G W^1/2) need only have no uncontrollable mode on the axis
-  const CareSolution dual = solve_care(a.transpose(), c.transpose(), gwg, detail::symmetric_part(v), opts);
+  opts.axis_tolerance = 1e-10;     // sensor-noise intensities are often tiny: see below
+  // Scale P = alpha P~ (alpha a power of two, exact): P~ solves the same equation with W/alpha and
+  // V/alpha, whose Hamiltonian has blocks of equal norm sqrt(||GWG^T|| ||C^T V^-1 C||). Without it
+  // a precise sensor (V ~ 1e-8) inflates ||H|| and a slow mode looks like an axis eigenvalue.
+  const Eigen::MatrixXd vs = detail::symmetric_part(v);
+  const double sn = (c.transpose() * Eigen::LLT<Eigen::MatrixXd>(vs).solve(c)).norm(), qn = gwg.norm();
+  const double alpha = (sn > 0.0 && qn > 0.0) ? std::exp2(std::round(0.5 * std::log2(qn / sn))) : 1.0;
+  const CareSolution dual = solve_care(a.transpose(), c.transpose(), gwg / alpha, vs / alpha, opts);
   KalmanResult out;
-  out.P = detail::symmetric_part(dual.K);
+  out.P = alpha * detail::symmetric_part(dual.K);
   out.L = Eigen::LLT<Eigen::MatrixXd>(detail::symmetric_part(v)).solve(c * out.P).transpose();
   out.estimator_poles = Eigen::EigenSolver<Eigen::MatrixXd>(a - out.L * c, false).eigenvalues();
   out.relative_residual = dual.relative_residual;
