@@ -63,7 +63,10 @@ KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Ei
   const Eigen::MatrixXd gwg = detail::symmetric_part(g * detail::symmetric_part(w) * g.transpose());
   CareOptions opts;
   opts.require_detectable = false; // (A, G W^1/2) need only have no uncontrollable mode on the axis
-  opts.axis_tolerance = 1e-10;     // sensor-noise intensities are often tiny: see below
+  // Precise sensors (tiny V) and LTR noise make ||H||_F large while slow filter poles stay well
+  // resolved (eigenvalue error ~ eps ||H||_F); 1e-13 ||H||_F is still ~500 eps. The residual and
+  // Hurwitz checks of solve_care() stay in force.
+  opts.axis_tolerance = 1e-13;
   // Scale P = alpha P~ (alpha a power of two, exact): P~ solves the same equation with W/alpha and
   // V/alpha, whose Hamiltonian has blocks of equal norm sqrt(||GWG^T|| ||C^T V^-1 C||). Without it
   // a precise sensor (V ~ 1e-8) inflates ||H|| and a slow mode looks like an axis eigenvalue.
