@@ -1,5 +1,4 @@
 // Numerical checks of the steps of derivations/robust_control.md.
-#define BOOST_TEST_MODULE derivation_robust_control
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/frequency_response.hpp"
@@ -10,6 +9,8 @@
 
 #include <cmath>
 #include <random>
+
+BOOST_AUTO_TEST_SUITE(check_robust_control)
 
 namespace ctl = walters::control;
 using Eigen::MatrixXd;
@@ -87,3 +88,5 @@ BOOST_AUTO_TEST_CASE(hamiltonian_eigenvalue_at_a_singular_value) {
   const double smin = Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(3);
   BOOST_TEST(smin <= 1e-12 * h.norm());
 }
+
+BOOST_AUTO_TEST_SUITE_END()

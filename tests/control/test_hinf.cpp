@@ -1,7 +1,6 @@
 // H-infinity norm and synthesis (walters/control/hinf.hpp): closed-form peaks, a scalar
 // synthesis problem whose optimal gamma follows from the scalar Riccati equations in closed
 // form, the achieved closed-loop norm, and every precondition.
-#define BOOST_TEST_MODULE control_hinf
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/hinf.hpp"
@@ -10,6 +9,8 @@
 
 #include <cmath>
 #include <random>
+
+BOOST_AUTO_TEST_SUITE(test_hinf)
 
 namespace ctl = walters::control;
 using Eigen::MatrixXd;
@@ -179,3 +180,5 @@ BOOST_AUTO_TEST_CASE(synthesis_preconditions) {
     BOOST_TEST(std::string(e.what()).find("D11") != std::string::npos);
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,5 @@
 // Steady-state Kalman filter (walters/control/kalman.hpp): known scalar answers, duality with
 // the CARE of Section 3.3.3, the filter Riccati residual and every precondition.
-#define BOOST_TEST_MODULE control_kalman
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/care.hpp"
@@ -9,6 +8,8 @@
 
 #include <cmath>
 #include <random>
+
+BOOST_AUTO_TEST_SUITE(test_kalman)
 
 namespace ctl = walters::control;
 using Eigen::MatrixXd;
@@ -97,3 +98,5 @@ BOOST_AUTO_TEST_CASE(preconditions) {
     BOOST_TEST(std::string(e.what()).find("V not positive definite") != std::string::npos);
   }
 }
+
+BOOST_AUTO_TEST_SUITE_END()

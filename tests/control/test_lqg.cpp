@@ -1,7 +1,6 @@
 // LQG, LQG/LTR, loop margins and the state-space helpers (walters/control/lqg.hpp,
 // loop_margins.hpp, state_space.hpp): separation principle, Doyle's 1978 example, loop
 // transfer recovery, and margins of loops with classical closed-form answers.
-#define BOOST_TEST_MODULE control_lqg
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/frequency_response.hpp"
@@ -19,6 +18,8 @@
 #include <numbers>
 #include <random>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(test_lqg)
 
 namespace ctl = walters::control;
 using Eigen::MatrixXd;
@@ -178,3 +179,5 @@ BOOST_AUTO_TEST_CASE(h2_norm_closed_form) {
   BOOST_CHECK_THROW((void)ctl::h2_norm(ctl::StateSpace{m1(1.0), m1(1.0), m1(1.0), m1(0.0)}), ctl::unstable_system_error);
   BOOST_CHECK_THROW((void)ctl::h2_norm(ctl::StateSpace{m1(-1.0), m1(1.0), m1(1.0), m1(1.0)}), ctl::dimension_error);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

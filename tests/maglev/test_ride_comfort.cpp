@@ -1,7 +1,6 @@
 // ISO 2631-1 frequency weighting W_k (walters/maglev/ride_comfort.hpp): the state-space filter
 // against the Annex A factors evaluated directly, and both against the one-third-octave values
 // of ISO 2631-1:1997 Table 3 (W_k column, factor x 1000, rounded to three digits).
-#define BOOST_TEST_MODULE maglev_ride_comfort
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/frequency_response.hpp"
@@ -10,6 +9,8 @@
 
 #include <cmath>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(test_ride_comfort)
 
 namespace mg = walters::maglev;
 
@@ -36,3 +37,5 @@ BOOST_AUTO_TEST_CASE(table_3_values) {
   }
   BOOST_CHECK_THROW((void)mg::iso2631_wk(-1.0), walters::domain_error);
 }
+
+BOOST_AUTO_TEST_SUITE_END()
