@@ -1,5 +1,5 @@
-// Google Benchmark: Kalman filter, LQG, H-infinity norm and H-infinity synthesis at n = 6
-// (the towed-body and maglev sizes) and n = 30. Seeded random problems as in bench_care.cpp:
+// Google Benchmark: Kalman filter, LQG and H-infinity norm at n = 6 and 30, H-infinity synthesis
+// at n = 6 (the towed-body and maglev size) and 12. Seeded random problems as in bench_care.cpp:
 // A = N/sqrt(n) - 0.5 I, m = 2 inputs, p = 3 outputs, G = I, W = I, V = 0.1 I, Q = I, R = I;
 // the H-infinity norm of a stable shift A - (max Re lambda + 0.5) I.
 #include "walters/control/hinf.hpp"
@@ -91,6 +91,6 @@ void bm_hinf_synthesis(benchmark::State& state) {
   }
   state.counters["gamma"] = gamma;
 }
-BENCHMARK(bm_hinf_synthesis)->Arg(6)->Arg(30)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_hinf_synthesis)->Arg(6)->Arg(12)->Unit(benchmark::kMillisecond);
 
 } // namespace
