@@ -28,7 +28,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <iostream>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -129,9 +128,7 @@ std::vector<Design> designs(const Plant& p, const MatrixXd& q, const MatrixXd& r
   out.push_back({"LQR", static_gain(reg.G), true});
   const MatrixXd w = MatrixXd::Identity(p.E.cols(), p.E.cols()) * w_intensity;
   out.push_back({"LQG", ctl::lqg(p.A, p.B, p.Cs, q, r, p.E, w, p.V).controller, false});
-  std::cerr << "  LQR, LQG done\n";
   out.push_back({"LTR", ctl::lqg_ltr(p.A, p.B, p.Cs, q, r, p.E, w, p.V, ltr_parameter(p, w_intensity, choices::ltr_q)).controller, false});
-  std::cerr << "  LTR done\n";
   ctl::GeneralizedPlant gp;
   const Eigen::Index n = p.A.rows(), m = p.B.cols(), nd = p.E.cols(), ns = p.Cs.rows();
   gp.A = p.A;
@@ -216,9 +213,7 @@ int main(int argc, char** argv) {
   const Plant tp = towed_plant(choices::k_design);
   const MatrixXd cw = (MatrixXd(1, 6) << 0, 1, 0, 0, 0, 0).finished();
   double t_gamma = 0.0;
-  std::cerr << "towed designs\n";
   const std::vector<Design> td = designs(tp, tq, tr, choices::towed_gust_intensity, t_gamma);
-  std::cerr << "towed designs done\n";
   const auto fm = tw::flexible_mode(tp.A, tp.E, bm);
   const double wf = fm.frequency;
 
@@ -444,7 +439,6 @@ int main(int argc, char** argv) {
     const Plant mp = maglev_plant(choices::f_design, surface);
     MatrixXd q, r;
     maglev_weights(mp.B.cols(), q, r);
-    std::cerr << "maglev designs " << s << "\n";
     const std::vector<Design> md = designs(mp, q, r, choices::maglev_track_intensity, m_gamma[s]);
     // Evaluation plant with the track filter: states [x; z_T], input white n_t, z_T' = -a z_T + n_t.
     const auto with_track = [&](const Plant& p) {
