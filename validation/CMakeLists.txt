@@ -7,6 +7,7 @@
 set(WALTERS_LEDGER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/ledger")
 set(WALTERS_ERRATA_MD "${PROJECT_SOURCE_DIR}/docs/errata.md")
 set(WALTERS_ITEMS_TSV "${PROJECT_SOURCE_DIR}/docs/coverage/thesis_items.tsv")
+set(WALTERS_ERRATA_TSV "${CMAKE_CURRENT_SOURCE_DIR}/errata.tsv")
 
 add_library(walters_audit_support STATIC support/audit.cpp)
 target_include_directories(walters_audit_support PUBLIC support)
@@ -15,6 +16,7 @@ target_compile_definitions(walters_audit_support PUBLIC
   WALTERS_LEDGER_DIR="${WALTERS_LEDGER_DIR}"
   WALTERS_ERRATA_MD="${WALTERS_ERRATA_MD}"
   WALTERS_ITEMS_TSV="${WALTERS_ITEMS_TSV}"
+  WALTERS_ERRATA_TSV="${WALTERS_ERRATA_TSV}"
   WALTERS_DEFAULT_AUDIT_DIR="${WALTERS_AUDIT_DIR}"
   WALTERS_VALIDATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 walters_set_warnings(walters_audit_support)

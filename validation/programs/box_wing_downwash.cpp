@@ -152,6 +152,23 @@ int main(int argc, char** argv) {
     audit.tried("S5.1.2/APVS/integral", "Eq. (5.4) as printed (cos^2), integrated over psi", -val);
   }
 
+  // ---- systematic reading search of the integrals (issue 13) -------------------------------------
+  // Inputs as stated in Section 5.1.2 and Table 5.1, with the precision at which they are printed.
+  {
+    using walters::audit::SearchInput;
+    const std::vector<SearchInput> inputs{
+        {"Gamma0", stated.circulation, 0},   {"V", stated.speed, 0},  {"a0", stated.a0, 2},
+        {"y0", stated.y0, 4},          {"z0", stated.z0, 4},    {"x0", stated.x0, 0},
+        {"l_y", box.l_y, 2},           {"l_z", box.l_z, 0},     {"side root chord", box.side_root_chord, 0},
+        {"side tip chord", box.side_tip_chord, 1}};
+    for (const auto& r : integral_rows)
+      audit.search(r.key, inputs, [&, panel = r.panel](const std::vector<double>& x) {
+        const vx::VortexAtBoxWing v{x[0], x[1], x[2], x[3], x[4], x[5]};
+        const vx::BoxWingGeometry g{x[6], x[7], box.ahs_chord, x[8], x[9]};
+        return vx::BoxWingDownwash(g, v).moment_integral(panel);
+      });
+  }
+
   // ---- moments ------------------------------------------------------------------------------------
   const double cla_ahs_printed = printed_value("2.65"), cla_side_printed = printed_value("1.48"); // Table 5.1 as printed
   struct MomentRow {
@@ -187,8 +204,17 @@ int main(int argc, char** argv) {
                   from_printed(speed, m.printed_slope));
       audit.tried(m.key, "printed integral, " + sp + ", the other box-wing printed slope " + num(m.other_printed, 3),
                   from_printed(speed, m.other_printed));
-      audit.tried(m.key, "printed integral, " + sp + ", the FVS slope 2.64", from_printed(speed, in["fvs_lift_slope"]));
+      audit.tried(m.key, "printed integral, " + sp + ", the FVS slope 2.64", from_printed(speed, in["fvs_lift_slope"]),
+                  "the same reading misses the ASVS moment (840.2 against 839), and every slope near 2.65 puts "
+                  "the APVS moment within 1051-1056, so one hit at the print's precision is no evidence");
     }
+    // Systematic search: M = 1/2 rho u0^2 c C_La I with the computed integral I (printed to the
+    // precision of the integral row) and the corrected slope (Table 5.1 prints slopes to 0.01).
+    const int idec = m.panel == BoxPanel::apvs ? 3 : 4;
+    audit.search(m.key,
+                 {{"rho", rho, 4}, {"u0", V1, 1}, {"chord", m.chord, 1}, {"C_La", m.corrected, 2},
+                  {"integral", integral[m.panel], idec}},
+                 [](const std::vector<double>& x) { return 0.5 * x[0] * x[1] * x[1] * x[2] * x[3] * x[4]; });
   }
 
   // ---- the conclusion, measured -------------------------------------------------------------------

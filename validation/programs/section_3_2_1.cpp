@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
       return s * pi / 2 / m / 3;
     }());
 
+    audit.search(k, {{"lambda", lam, 2}}, [](const std::vector<double>& x) { return aero::taper_integral(1, x[0]); });
+
     const std::string ky = "S3.2.1/lambda0.77/y0s";
     audit.compare(ky, 2.0 / pi * (1.0 + lam) * i1, "walters::aero::trapezoidal_wing_lift_location_as_printed",
                   "Eq. (3.15) first term only: (2/pi)(1 + lambda) I_1 at lambda = .77");
@@ -172,6 +174,28 @@ int main(int argc, char** argv) {
                 forms_shifted.i2);
     audit.tried("S3.2.1/flap/trap/I2", "printed closed form at k1 = 2/10.2, k2 = lambda - 1",
                 aero::flap_integrals_as_printed(k1, k2_thesis).i2);
+
+    // Systematic search of I_1, I_2 (issue 13): k1 = c_f/c_r, k2 = 1 - c_t/c_r (derived; a
+    // reading of k1 or k2 is used as given; the thesis prints them to three decimals).
+    {
+      const std::vector<double> base{cf, cr, ct, k1, k2_correct};
+      const std::vector<walters::audit::SearchInput> inputs{
+          {"c_f", cf, 0}, {"c_r", cr, 1}, {"c_t", ct, 1}, {"k1", k1, 3}, {"k2", k2_correct, 3}};
+      for (int which : {1, 2})
+        audit.search(which == 1 ? "S3.2.1/flap/trap/I1" : "S3.2.1/flap/trap/I2", inputs,
+                     [base, which](const std::vector<double>& x) {
+                       const double a = x[3] != base[3] ? x[3] : x[0] / x[1];
+                       const double b = x[4] != base[4] ? x[4] : 1.0 - x[2] / x[1];
+                       const auto r = aero::flap_integrals(a, b);
+                       return which == 1 ? r.i1 : r.i2;
+                     });
+      // k2 (an erratum row): is the shifted decimal point the only reading of -1.667?
+      audit.search(kk2, {{"c_r", cr, 1}, {"c_t", ct, 1}, {"c_f", cf, 0}, {"lambda", lam, 3}},
+                   [base_lam = lam](const std::vector<double>& x) {
+                     const double l = x[3] != base_lam ? x[3] : x[1] / x[0];
+                     return l - 1.0;
+                   });
+    }
 
     const std::string kt = "S3.2.1/flap/trap/tau";
     audit.compare(kt, aero::strip_flap_effectiveness(cf, cr, lam), "walters::aero::strip_flap_effectiveness",

@@ -84,11 +84,26 @@ int main(int argc, char** argv) {
                     walters::audit::printed_value(*audit.row("T5.1/FVS/S").printed)));
     audit.tried(key, "AR of the APVS row (2.05)", surfaces.at("APVS").lift_slope);
     audit.tried(key, "full-wing reading AR = s^2 / S", walters::aero::lift_curve_slope(s.aspect_ratio / 2.0));
+    const std::string area_conflict =
+        "contradicts the same row: the shorter chord gives S = 88.35 ft^2, not the printed 88.9, and the "
+        "printed chords are used unchanged by Table 5.2 and Section 5.1.2";
     audit.tried(key, "c_r one printed unit smaller (10.1 ft); contradicts the printed S",
-                evaluate(10.1, s.c_t, s.span, s.mounting).lift_slope);
+                evaluate(10.1, s.c_t, s.span, s.mounting).lift_slope, area_conflict);
     audit.tried(key, "c_t one printed unit smaller (8.4 ft); contradicts the printed S",
-                evaluate(s.c_r, 8.4, s.span, s.mounting).lift_slope);
+                evaluate(s.c_r, 8.4, s.span, s.mounting).lift_slope, area_conflict);
     audit.tried(key, "span one printed unit larger (9.6 ft)", evaluate(s.c_r, s.c_t, 9.6, s.mounting).lift_slope);
+    // Systematic search: C_La = Eq. (3.1)(AR), AR = 2 s^2 / S, S = (c_r + c_t) s / 2; S and AR
+    // are derived (a reading of them is used as given), m0 = 2 pi is not printed.
+    const std::vector<double> base{s.c_r, s.c_t, s.span, s.area, s.aspect_ratio, walters::aero::thin_airfoil_slope};
+    audit.search(key,
+                 {{"c_r", s.c_r, 1}, {"c_t", s.c_t, 1}, {"s", s.span, 1}, {"S", s.area, 1},
+                  {"AR", s.aspect_ratio, 2}, {"m0", walters::aero::thin_airfoil_slope, std::nullopt}},
+                 [base, m = s.mounting](const std::vector<double>& x) {
+                   auto pick = [&](std::size_t i, double computed) { return x[i] != base[i] ? x[i] : computed; };
+                   const double S = pick(3, walters::aero::trapezoid_area(x[0], x[1], x[2]));
+                   const double ar = pick(4, walters::aero::aspect_ratio(x[2], S, m));
+                   return walters::aero::lift_curve_slope(ar, x[5]);
+                 });
   }
 
   // Supplementary figure: Eq. (3.1) over AR with its two limits and the six surfaces.

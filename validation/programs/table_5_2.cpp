@@ -106,6 +106,24 @@ int main(int argc, char** argv) {
     examine(audit, k + "sim/moment", lumped.moment, f_sim,
             "q S_w C_La alpha (l_w x share of alpha_p or alpha_ya + l_wr x share of alpha_ro)",
             sim_moment_candidates);
+    if (n == 2) {
+      // Systematic search (issue 13): moment = F_p l_w + F_r l_wr with the pitch-share force
+      // F_p = k/4 (printed 106.4 lb) and the roll-share force F_r = k/2 (printed 212 lb),
+      // k = q S_w C_La alpha; a reading of F_p or F_r is used as given.
+      const double kq = 0.5 * sim.density * sim.speed * sim.speed * sim.area * sim.lift_slope * alpha;
+      const std::vector<double> base{sim.density, sim.speed, sim.area, sim.lift_slope, alpha,
+                                     sim.lever,   sim.roll_lever, kq / 4.0, kq / 2.0};
+      audit.search(k + "sim/moment",
+                   {{"rho", sim.density, 4}, {"u0", sim.speed, 1}, {"S_w", sim.area, 2}, {"C_La", sim.lift_slope, 0},
+                    {"alpha", alpha, 3, true}, {"l_w", sim.lever, 2}, {"l_wr", sim.roll_lever, 2},
+                    {"F_p = k/4", kq / 4.0, 1}, {"F_r = k/2", kq / 2.0, 0}},
+                   [base](const std::vector<double>& x) {
+                     const double kk = 0.5 * x[0] * x[1] * x[1] * x[2] * x[3] * x[4];
+                     const double fp = x[7] != base[7] ? x[7] : kk / 4.0;
+                     const double fr = x[8] != base[8] ? x[8] : kk / 2.0;
+                     return fp * x[5] + fr * x[6];
+                   });
+    }
 
     // Individual surfaces. Primary: corrected Table 5.1, l2 in feet.
     auto real = [&](double area, double slope, double roll_lever) {

@@ -116,20 +116,32 @@ int main(int argc, char** argv) {
     const double v = a.d.*row.member * scale;
     audit.compare(key, v, f_der, "Section 3.3.1 formula, exact geometry (S = 0.416, A = 2.6, A_F = 2.56), "
                                  "lifting-line ring slopes; divided by " + std::string(row.over_m ? "m = 50 kg" : "B = 3.2 kg m^2"));
-    audit.tried(key, lab42, r42.d.*row.member * scale);
-    audit.tried(key, lab26, r26.d.*row.member * scale);
-    audit.tried(key, labboth, rboth.d.*row.member * scale);
+    // Only M_delta/B and M_Adelta/B, printed "3100" (known to +-50), can match under these readings.
+    const std::string coarse =
+        "matches only because the print '3100' is known to +-50 (trailing zeros are placeholders); under "
+        "the same reading the ring-slope derivatives printed to three figures (M_w/B, M_q/B, M_nu/B, "
+        "M_Aw/B, M_Aq/B) stay 0.6-1.2 % below their prints, so it does not explain the family";
+    audit.tried(key, lab42, r42.d.*row.member * scale, coarse);
+    audit.tried(key, lab26, r26.d.*row.member * scale, coarse);
+    audit.tried(key, labboth, rboth.d.*row.member * scale, coarse);
     audit.tried(key, labstrip, rstrip.d.*row.member * scale);
     audit.tried(key, labweis, rweis.d.*row.member * scale);
   }
   // Implied aft ring slope of the printed M_Adelta/B, for the erratum note.
   audit.tried("S5.2.1/MAd_B", "aft ring slope 6.2155 /rad (what the printed value implies with S = 0.42; not a theory)",
-              0.5 * in.flight.rho * in.flight.u0 * in.flight.u0 * S_p * in.geometry.l * 6.2155 / B);
+              0.5 * in.flight.rho * in.flight.u0 * in.flight.u0 * S_p * in.geometry.l * 6.2155 / B,
+              "not a reading: 6.2155 is the slope back-solved from this printed value, so it matches by "
+              "construction; no theory or stated input gives it");
   {
     const std::string key = "S5.2.1/Xu_m";
     const double rUS = in.flight.rho * in.flight.u0 * S_p;
-    audit.tried(key, "-rho U0 S C_D0 with S = 0.42, not divided by m", -rUS * in.flight.C_D0);
-    audit.tried(key, "-rho U0 S C_Dv / 4 with S = 0.42 (= -D_v / 2U0)", -rUS * r42.C_Dv / 4.0);
+    audit.tried(key, "-rho U0 S C_D0 with S = 0.42, not divided by m", -rUS * in.flight.C_D0,
+                "needs two slips of different kinds (C_D0 for C_Dv, and no division by m) that no other "
+                "printed derivative shows; with the exact S = 0.416 it gives -0.832, so it also rests on "
+                "the rounded area");
+    audit.tried(key, "-rho U0 S C_Dv / 4 with S = 0.42 (= -D_v / 2U0)", -rUS * r42.C_Dv / 4.0,
+                "a factor 1/(4m) in place of 1/m has no source in the formulas of Section 3.3.1; it "
+                "coincides with -D_v/(2 U0), a quantity the thesis never uses");
     audit.tried(key, "-rho U0 S C_Dv / m with S = 0.42", -rUS * r42.C_Dv / m);
     audit.tried(key, "-rho U0 S C_Dv, not divided by m", -rUS * r42.C_Dv);
     audit.tried(key, "-rho U0 S C_D0 / m", -rUS * in.flight.C_D0 / m);
@@ -144,6 +156,69 @@ int main(int argc, char** argv) {
   audit.tried("S5.2.1/Me_B", "control slope replaced by the ring slope of Eq. (3.59) at A_F",
               a.d.M_eta / a.control_slope * lifting_line_lift_curve_slope(a.A_F) / B);
 
+  // --- Systematic reading search of the rows not reproduced (issue 13) ------------------
+  // Each row recomputed by its Section 3.3.1 formula from named inputs; a derived input (S, S_F,
+  // the aspect ratios, C_Lv, C_Dv, the ring and flap slopes) replaced by a reading is used as
+  // given, otherwise it is recomputed from the primaries. Decimals: as printed in Section 5.2.1.
+  {
+    using walters::audit::SearchInput;
+    const auto& fl = in.flight;
+    const auto& g = in.geometry;
+    enum { RHO, U0, S, SF, L, LF, A, AF, SLA, SLF, CL, CD, CS, CD0, MASS, INERTIA, LV, N };
+    const std::vector<SearchInput> inputs{
+        {"rho", fl.rho, 0},          {"U0", fl.u0, 0},        {"S", a.S, 2},
+        {"S_F", a.S_F, 2},           {"l", g.l, 2},           {"l_F", g.l_F, 2},
+        {"A", a.A, 1},               {"A_F", a.A_F, 1},       {"aft ring slope", a.slope_aft, std::nullopt},
+        {"fore ring slope", a.slope_fore, std::nullopt},       {"C_Lv", a.C_Lv, 2},
+        {"C_Dv", a.C_Dv, 3},         {"dC_L/deta", a.control_slope, std::nullopt},
+        {"C_D0", fl.C_D0, 2},        {"m", m, 0},             {"B", B, 1},
+        {"L_v", fl.L_v, 0}};
+    std::vector<double> base;
+    for (const auto& i : inputs) base.push_back(i.value);
+    // The derived quantities under a reading x (an input that differs from its base is used as given).
+    struct Derived {
+      double rho, u0, S, S_F, l, l_F, A, A_F, sa, sf, CL, CD, cs, m, B;
+    };
+    auto derive = [&, base](const std::vector<double>& x) {
+      auto pick = [&](int i, double computed) { return x[i] != base[i] ? x[i] : computed; };
+      Derived d{};
+      d.rho = x[RHO];
+      d.u0 = x[U0];
+      d.S = x[S];
+      d.S_F = x[SF];
+      d.l = x[L];
+      d.l_F = x[LF];
+      d.A = x[A];
+      d.A_F = x[AF];
+      d.sa = pick(SLA, lifting_line_lift_curve_slope(d.A));
+      d.sf = pick(SLF, lifting_line_lift_curve_slope(d.A_F));
+      d.CL = pick(CL, walters::towed::vehicle_lift_coefficient(x[LV], d.rho, d.u0, d.S));
+      d.CD = pick(CD, walters::towed::vehicle_drag_coefficient(x[CD0], d.CL, polar_induced_drag_factor(d.A)));
+      d.cs = pick(CS, walters::towed::control_surface_slope(d.A_F));
+      d.m = x[MASS];
+      d.B = x[INERTIA];
+      return d;
+    };
+    using Formula = std::function<double(const Derived&)>;
+    auto h = [](const Derived& d) { return 0.5 * d.rho * d.u0; };
+    auto q = [](const Derived& d) { return 0.5 * d.rho * d.u0 * d.u0; };
+    auto rF = [](const Derived& d) { return d.l_F / d.l; };
+    auto sF = [](const Derived& d) { return d.S_F / d.S; };
+    const std::vector<std::pair<std::string, Formula>> formulas{
+        {"S5.2.1/Xu_m", [](const Derived& d) { return -d.rho * d.u0 * d.S * d.CD / d.m; }},
+        {"S5.2.1/Mw_B", [&](const Derived& d) { return -h(d) * d.S * d.l * (d.sa - rF(d) * sF(d) * d.sf) / d.B; }},
+        {"S5.2.1/Mq_B", [&](const Derived& d) { return -h(d) * d.S * d.l * d.l * (d.sa + rF(d) * rF(d) * sF(d) * d.sf) / d.B; }},
+        {"S5.2.1/Md_B", [&](const Derived& d) { return q(d) * d.S * d.l * d.sa / d.B; }},
+        {"S5.2.1/Mn_B", [&](const Derived& d) { return h(d) * d.S * d.l * d.l * d.sa / d.B; }},
+        {"S5.2.1/MAw_B", [&](const Derived& d) { return -h(d) * d.S * d.l * d.sa / d.B; }},
+        {"S5.2.1/MAq_B", [&](const Derived& d) { return -h(d) * d.S * d.l * d.l * d.sa / d.B; }},
+        {"S5.2.1/MAd_B", [&](const Derived& d) { return q(d) * d.S * d.l * d.sa / d.B; }},
+        {"S5.2.1/MAn_B", [&](const Derived& d) { return h(d) * d.S * d.l * d.l * d.sa / d.B; }},
+        {"S5.2.1/Me_B", [&](const Derived& d) { return q(d) * d.S * d.l * rF(d) * sF(d) * d.cs / d.B; }}};
+    for (const auto& [key, formula] : formulas)
+      audit.search(key, inputs, [&](const std::vector<double>& x) { return formula(derive(x)); });
+  }
+
   const double Mxi_B = a.d.M_xi / B;
   audit.unstated("S5.2.1/Mx_B", Mxi_B, f_der,
                  "dC_M/dxi is not stated; thin-aerofoil plain flap, E = 0.25: dC_M/dxi = -0.6495 /rad, "
@@ -156,10 +231,13 @@ int main(int argc, char** argv) {
   {
     const std::string key = "S5.2.1/k";
     const auto lam = short_period_eigenvalue(rigid_body_matrix(body, sf, a.d));
-    audit.compare(key, spring_stiffness(lam.imag(), body.B_A), "walters::towed::spring_stiffness",
-                  "k = omega_d^2 B_A, omega_d = " + walters::format_value(lam.imag()) +
-                      " rad/s the damped short-period frequency of the rigid (u, w, theta, q) model "
-                      "from the computed derivatives");
+    // The thesis says the procedure behind k is not detailed: a reconstruction of an unstated
+    // procedure, so the row is unstated-input (the reconstruction is the matching variant).
+    audit.unstated(key, spring_stiffness(lam.imag(), body.B_A), "walters::towed::spring_stiffness",
+                   "procedure not stated; reconstructed as k = omega_d^2 B_A, omega_d = " +
+                       walters::format_value(lam.imag()) +
+                       " rad/s the damped short-period frequency of the rigid (u, w, theta, q) model "
+                       "from the computed derivatives");
     // The same procedure on the printed derivatives.
     StabilityDerivatives p;
     p.X_u = printed("S5.2.1/Xu_m") * m;
@@ -171,9 +249,9 @@ int main(int argc, char** argv) {
     const SteadyFlight pf{in.flight.u0, in.flight.L_v, printed("S5.2.1/D_v")};
     const auto lp = short_period_eigenvalue(rigid_body_matrix(body, pf, p));
     const double wd_rounded = std::round(lp.imag() * 10.0) / 10.0; // three significant figures
-    audit.explain(key, "E-TOWED-K-OMEGA", "printed derivatives, omega_d = " + walters::format_value(lp.imag()) +
-                                              " rounded to 41.4 rad/s before squaring",
-                  spring_stiffness(wd_rounded, body.B_A));
+    audit.tried(key, "reconstruction: printed derivatives, omega_d = " + walters::format_value(lp.imag()) +
+                         " rounded to 41.4 rad/s before squaring",
+                spring_stiffness(wd_rounded, body.B_A));
     audit.tried(key, "printed derivatives, omega_d unrounded", spring_stiffness(lp.imag(), body.B_A));
     audit.tried(key, "printed derivatives, undamped omega_n = |lambda|", spring_stiffness(std::abs(lp), body.B_A));
     audit.tried(key, "computed derivatives, undamped omega_n = |lambda|", spring_stiffness(std::abs(lam), body.B_A));

@@ -179,14 +179,25 @@ int main(int argc, char** argv) {
                   "z0 = a0 (1 - cos theta) with a0 = 7.46 and the Vortex1 theta; tolerance widened by the Gamma0 "
                   "rounding through theta (+-" + num(tol, 3) + " ft)",
                   tol);
-    audit.tried(key, "a0 rounded to 7.5 ft in z0 = a0 (1 - cos theta)", 7.5 * (1.0 - std::cos(theta_printed_row)));
+    const std::string widened =
+        "inside the band widened for the Gamma0 rounding only, like the computed value itself; several "
+        "readings fall in that band, so none is singled out";
+    const std::string a0_conflict =
+        "the same text's y0 = 1.1365 needs the unrounded a0 (7.46 ft gives 1.1363 with the printed "
+        "theta), so a0 = 7.5 ft in z0 alone would be an inconsistent input with no other support";
+    audit.tried(key, "a0 rounded to 7.5 ft in z0 = a0 (1 - cos theta)", 7.5 * (1.0 - std::cos(theta_printed_row)),
+                a0_conflict);
     audit.tried(key, "a0 rounded to 7.5 ft with the printed theta .15291",
-                7.5 * (1.0 - std::cos(printed_value(*audit.row("S5.1.2/theta").printed))));
-    audit.tried(key, "small-angle a0 theta^2 / 2", a0 * theta_printed_row * theta_printed_row / 2.0);
-    audit.tried(key, "theta at 102 ft", a0 * (1.0 - std::cos(theta_exact_end)));
-    audit.tried(key, "a0 = pi s/4 unrounded", a0_exact * (1.0 - std::cos(theta_printed_row)));
+                7.5 * (1.0 - std::cos(printed_value(*audit.row("S5.1.2/theta").printed))), a0_conflict);
+    audit.tried(key, "small-angle a0 theta^2 / 2", a0 * theta_printed_row * theta_printed_row / 2.0, widened);
+    audit.tried(key, "theta at 102 ft", a0 * (1.0 - std::cos(theta_exact_end)), widened);
+    audit.tried(key, "a0 = pi s/4 unrounded", a0_exact * (1.0 - std::cos(theta_printed_row)), widened);
     audit.tried(key, "y0 tan(theta) / 2 with the printed y0",
-                printed_value(*audit.row("S5.1.2/y0").printed) * std::tan(theta_printed_row) / 2.0);
+                printed_value(*audit.row("S5.1.2/y0").printed) * std::tan(theta_printed_row) / 2.0, widened);
+    // Systematic search: z0 = a0 (1 - cos theta) with a0 and theta as printed (7.46 ft, .15291 rad).
+    audit.search(key,
+                 {{"a0", a0, 2}, {"theta", theta_printed_row, 5, true}},
+                 [](const std::vector<double>& x) { return x[0] * (1.0 - std::cos(x[1])); });
   }
 
   // ---- Section 3.2.1: the printed equations against first principles ---------------------------

@@ -60,8 +60,15 @@ nlohmann::ordered_json to_json(const Record& r) {
   for (const auto& v : r.variants)
     variants.push_back({{"label", v.label},
                         {"computed", optional_number(v.computed)},
-                        {"matches_printed", v.matches_printed}});
+                        {"matches_printed", v.matches_printed},
+                        {"rejected_because", v.rejected_because.empty()
+                                                 ? nlohmann::ordered_json(nullptr)
+                                                 : nlohmann::ordered_json(v.rejected_because)}});
   j["variants"] = variants;
+  if (r.search)
+    j["search"] = {{"tried", r.search->tried}, {"near", r.search->near}, {"hits", r.search->hits}};
+  else
+    j["search"] = nullptr;
   return j;
 }
 
@@ -208,13 +215,46 @@ Record& Session::explain(const std::string& key, const std::string& erratum_id,
   return r;
 }
 
-Record& Session::tried(const std::string& key, const std::string& label, double variant_value) {
+Record& Session::tried(const std::string& key, const std::string& label, double variant_value,
+                       const std::string& rejected_because) {
   Record& r = records_.at(key);
   const bool matches = r.row.printed && std::abs(variant_value - printed_value(*r.row.printed)) <=
                                             r.tolerance.value_or(0.0);
-  r.variants.push_back({label, variant_value, matches});
+  r.variants.push_back({label, variant_value, matches, matches ? rejected_because : std::string()});
   return r;
 }
+
+std::string chance_statement(const SearchHit& hit, const SearchResult& result) {
+  std::ostringstream s;
+  s << "a " << (hit.slips == 1 ? "one" : "two") << "-slip reading of the systematic search with no "
+    << "independent evidence: " << result.hits.size() << " of " << result.tried
+    << " readings reproduce the print, and " << result.near
+    << " lie within ten tolerances, so about " << format_number(result.chance(), 2)
+    << " hits are expected by chance alone";
+  return s.str();
+}
+
+Record& Session::search(const std::string& key, const std::vector<SearchInput>& inputs,
+                        const std::function<double(const std::vector<double>&)>& f,
+                        const std::function<std::string(const SearchHit&, const SearchResult&)>& judge) {
+  Record& r = records_.at(key);
+  if (!r.row.printed || !r.tolerance) throw std::logic_error(key + ": search() needs a compared row");
+  const SearchResult res = search_readings(*r.row.printed, *r.tolerance, inputs, f);
+  if (r.computed && std::abs(res.base - *r.computed) > 1e-9 * std::max(1.0, std::abs(*r.computed)))
+    throw std::logic_error(key + ": the search's computation gives " + format_number(res.base, 10) +
+                           " at the unchanged inputs, the row " + format_number(*r.computed, 10));
+  r.search = SearchSummary{res.tried, res.near, res.hits.size()};
+  for (const auto& h : res.hits) {
+    std::string label = "search: " + h.label;
+    if (h.target != printed_value(*r.row.printed)) label += " (compared with " + format_number(h.target, 8) + ")";
+    std::string why = judge ? judge(h, res) : chance_statement(h, res);
+    if (why.empty()) why = chance_statement(h, res);
+    r.variants.push_back({label, h.value, true, why});
+  }
+  return r;
+}
+
+void Session::impact(Impact entry) { impacts_.push_back(std::move(entry)); }
 
 Record& Session::claim(const std::string& key, bool holds, std::optional<double> computed,
                        const std::string& function, const std::string& note) {
@@ -305,6 +345,13 @@ int Session::finish() {
                 << " is not defined in " << errata_.string() << '\n';
       ++problems;
     }
+    if (r.verdict == "not-reproduced")
+      for (const auto& v : r.variants)
+        if (v.matches_printed && v.rejected_because.empty()) {
+          std::cerr << program_ << ": FAIL " << row.key << ": not reproduced, but the reading '" << v.label
+                    << "' reproduces the print and has no rejected_because\n";
+          ++problems;
+        }
     if (r.verdict == "erratum" && !r.erratum) {
       std::cerr << program_ << ": FAIL " << row.key << ": erratum verdict without an id\n";
       ++problems;
@@ -312,6 +359,15 @@ int Session::finish() {
     out.push_back(to_json(r));
   }
   std::ofstream(out_ / "records" / (program_ + ".json")) << out.dump(2) << '\n';
+  {
+    nlohmann::ordered_json imp = nlohmann::ordered_json::array();
+    for (const auto& i : impacts_)
+      imp.push_back({{"erratum", i.erratum}, {"key", i.key}, {"quantity", i.quantity},
+                     {"as_printed", optional_number(i.as_printed)}, {"corrected", optional_number(i.corrected)},
+                     {"conclusion_changed", i.conclusion_changed}, {"note", i.note}});
+    fs::create_directories(out_ / "records" / "impact");
+    std::ofstream(out_ / "records" / "impact" / (program_ + ".json")) << imp.dump(2) << '\n';
+  }
   std::cout << program_ << ": " << out.size() << " records, " << problems << " problems\n";
   return problems == 0 ? 0 : 1;
 }

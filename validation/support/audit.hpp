@@ -7,6 +7,8 @@
 // verdict differs from the one the ledger expects, or when an erratum id is not defined in
 // docs/errata.md. The record fields are the audit.json contract (see docs/audit-format.md).
 
+#include "reading_search.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -41,6 +43,28 @@ struct Variant {
   std::string label;     ///< what was changed, in words
   double computed{};     ///< the value under that reading
   bool matches_printed{}; ///< within the row's tolerance of the printed value
+  /// Why a reading that matches the print is not taken as the explanation; empty when it is
+  /// (or when it does not match). A not-reproduced row may hold a matching reading only with a
+  /// reason (the runner fails otherwise).
+  std::string rejected_because;
+};
+
+/// The systematic reading search of one row (see reading_search.hpp).
+struct SearchSummary {
+  std::size_t tried{}; ///< readings evaluated
+  std::size_t near{};  ///< readings within ten tolerances
+  std::size_t hits{};  ///< readings within one tolerance (each is also listed as a variant)
+};
+
+/// The effect of an erratum's correction on a downstream row or claim.
+struct Impact {
+  std::string erratum;  ///< the erratum whose correction is carried downstream
+  std::string key;      ///< the audit key (or a claim) that is affected
+  std::string quantity; ///< what it is, in words
+  double as_printed{};  ///< value (claims: 1 holds, 0 fails) with the thesis's erroneous input
+  double corrected{};   ///< value with the corrected input
+  bool conclusion_changed{}; ///< a verdict, a claim or a design conclusion of the thesis changes
+  std::string note;
 };
 
 /// One audit.json record.
@@ -53,6 +77,7 @@ struct Record {
   std::string function;
   std::string note;
   std::vector<Variant> variants;
+  std::optional<SearchSummary> search;
 };
 
 nlohmann::ordered_json to_json(const Record& record);
@@ -96,8 +121,20 @@ public:
   Record& explain(const std::string& key, const std::string& erratum_id, const std::string& label,
                   double variant_value);
 
-  /// Records a variant that was tried and does not explain the printed value.
-  Record& tried(const std::string& key, const std::string& label, double variant_value);
+  /// Records a variant that was tried and does not explain the printed value. If it matches the
+  /// print anyway, `rejected_because` must say why it is not the explanation.
+  Record& tried(const std::string& key, const std::string& label, double variant_value,
+                const std::string& rejected_because = "");
+
+  /// Runs the systematic reading search (reading_search.hpp) on a compared row: `inputs` and
+  /// `f` recompute the row; every reading that reproduces the print is added as a variant
+  /// labelled "search: ...", rejected with `judge(hit)` (default: the chance statement).
+  Record& search(const std::string& key, const std::vector<SearchInput>& inputs,
+                 const std::function<double(const std::vector<double>&)>& f,
+                 const std::function<std::string(const SearchHit&, const SearchResult&)>& judge = {});
+
+  /// Records the effect of an erratum's correction downstream (collected into errata.json).
+  void impact(Impact entry);
 
   /// A qualitative claim checked with a number: `claim-holds` or `claim-fails`.
   Record& claim(const std::string& key, bool holds, std::optional<double> computed,
@@ -128,6 +165,10 @@ private:
   std::filesystem::path errata_;
   std::vector<LedgerRow> rows_;
   std::map<std::string, Record> records_;
+  std::vector<Impact> impacts_;
 };
+
+/// The default reason a search hit is not taken as an explanation.
+std::string chance_statement(const SearchHit& hit, const SearchResult& result);
 
 } // namespace walters::audit

@@ -2,8 +2,19 @@
 // <out>/audit.json and <out>/audit.md, and checks the whole ledger.
 //
 // usage: walters_audit_runner [--ledger DIR] [--out DIR] [--errata FILE] [--items FILE]
+//                             [--errata-kinds FILE]
 // Exit status 1 when a ledger row has no record, a verdict differs from the one the ledger
-// expects, or an erratum id is not defined in docs/errata.md.
+// expects, an erratum id is not defined in docs/errata.md, or a verdict rule is broken:
+//   R1 a not-reproduced row holds a reading that reproduces the print without a
+//      rejected_because reason;
+//   R2 a not-reproduced row has not been through the systematic reading search;
+//   R3 an erratum row has no accepted reading that reproduces the print;
+//   R4 an erratum row has several accepted reproducing readings, but its erratum is not marked
+//      `unique = no` in validation/errata.tsv;
+//   R5 every erratum of docs/errata.md has exactly one row in validation/errata.tsv with a known
+//      kind, inherited ids that exist and a smallest reading.
+// It also writes <out>/errata.json (one object per erratum id, see docs/audit-format.md) and
+// the errata graph <out>/figures/errata.dot (rendered to errata.svg when Graphviz is installed).
 
 #include "audit.hpp"
 #include "tsv.hpp"
@@ -11,6 +22,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdlib>
+#include <functional>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,7 +56,250 @@ std::string section_of(const std::string& source, const std::map<std::string, st
   return it == items.end() ? std::string("other") : it->second;
 }
 
-std::string cell(const json& v, int digits = 6) {
+std::string cell(const json& v, int digits = 6);
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, sep)) {
+    const auto a = item.find_first_not_of(' '), b = item.find_last_not_of(' ');
+    if (a != std::string::npos) out.push_back(item.substr(a, b - a + 1));
+  }
+  return out;
+}
+
+struct ErrataSummary {
+  std::string markdown; // the root-errata section of audit.md
+};
+
+// Title of every "## E-..." heading of docs/errata.md.
+std::map<std::string, std::string> erratum_titles(const fs::path& errata_md) {
+  std::map<std::string, std::string> out;
+  std::ifstream in(errata_md);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("## E-", 0) != 0) continue;
+    const auto colon = line.find(": ");
+    std::string id = line.substr(3, colon == std::string::npos ? std::string::npos : colon - 3);
+    out[id] = colon == std::string::npos ? "" : line.substr(colon + 2);
+  }
+  return out;
+}
+
+bool matching_accepted(const json& v) {
+  return v.at("matches_printed").get<bool>() && (!v.contains("rejected_because") || v.at("rejected_because").is_null());
+}
+
+// The verdict rules R1-R5, errata.json and the errata graph. Adds to `problems`.
+ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::path& kinds_file,
+                               const fs::path& out, int& problems) {
+  static const std::vector<std::string> kinds{"equation-typo", "arithmetic",          "transcription", "program",
+                                              "units",         "inconsistent-inputs", "other"};
+  const auto titles = erratum_titles(errata_md);
+  struct Meta {
+    std::string kind, smallest, transcription, note;
+    std::vector<std::string> inherits;
+    bool unique{true};
+    std::vector<std::string> claims;
+  };
+  std::map<std::string, Meta> meta;
+  std::vector<std::string> order;
+  {
+    const walters::data::Table t(kinds_file);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const std::string id = t.text(i, "id");
+      Meta m{t.text(i, "kind"), t.text(i, "smallest_reading"), t.text(i, "transcription"), t.text(i, "note"),
+             t.text(i, "inherits") == "-" ? std::vector<std::string>{} : split(t.text(i, "inherits"), ','),
+             t.text(i, "unique") != "no",
+             t.text(i, "claims") == "-" ? std::vector<std::string>{} : split(t.text(i, "claims"), ',')};
+      if (meta.count(id)) {
+        std::cerr << "audit: FAIL R5 " << id << " listed twice in " << kinds_file.string() << '\n';
+        ++problems;
+      }
+      if (std::find(kinds.begin(), kinds.end(), m.kind) == kinds.end()) {
+        std::cerr << "audit: FAIL R5 " << id << ": unknown kind '" << m.kind << "'\n";
+        ++problems;
+      }
+      if (m.smallest.empty() || m.smallest == "-") {
+        std::cerr << "audit: FAIL R5 " << id << ": no smallest reading\n";
+        ++problems;
+      }
+      meta[id] = m;
+      order.push_back(id);
+    }
+  }
+  for (const auto& [id, title] : titles)
+    if (!meta.count(id)) {
+      std::cerr << "audit: FAIL R5 " << id << " (docs/errata.md) has no row in " << kinds_file.string() << '\n';
+      ++problems;
+    }
+  for (const auto& [id, m] : meta) {
+    if (!titles.count(id)) {
+      std::cerr << "audit: FAIL R5 " << id << " (" << kinds_file.string() << ") is not defined in docs/errata.md\n";
+      ++problems;
+    }
+    for (const auto& parent : m.inherits)
+      if (!meta.count(parent)) {
+        std::cerr << "audit: FAIL R5 " << id << " inherits unknown " << parent << '\n';
+        ++problems;
+      }
+  }
+
+  // Claim rows that check an erratum cite it (a claim's verdict stays its own).
+  for (const auto& [id, m] : meta)
+    for (const auto& key : m.claims) {
+      auto it = std::find_if(all.begin(), all.end(), [&](const json& r) { return r.at("key") == key; });
+      if (it == all.end()) {
+        std::cerr << "audit: FAIL R5 " << id << ": claim row " << key << " is not in the ledger\n";
+        ++problems;
+        continue;
+      }
+      const std::string v = it->at("verdict").is_string() ? it->at("verdict").get<std::string>() : "";
+      if (v != "claim-holds" && v != "claim-fails") {
+        std::cerr << "audit: FAIL R5 " << id << ": row " << key << " is not a claim (" << v << ")\n";
+        ++problems;
+      } else if (it->at("erratum").is_null()) {
+        (*it)["erratum"] = id;
+      }
+    }
+
+  // Rules on the records.
+  std::map<std::string, std::vector<std::string>> rows_of;
+  for (const auto& r : all) {
+    if (!r.at("verdict").is_string()) continue;
+    const std::string key = r.at("key").get<std::string>(), verdict = r.at("verdict").get<std::string>();
+    std::size_t accepted = 0;
+    for (const auto& v : r.at("variants")) accepted += matching_accepted(v) ? 1 : 0;
+    if (verdict == "not-reproduced") {
+      for (const auto& v : r.at("variants"))
+        if (matching_accepted(v)) {
+          std::cerr << "audit: FAIL R1 " << key << ": reading '" << v.at("label").get<std::string>()
+                    << "' reproduces the print but has no rejected_because\n";
+          ++problems;
+        }
+      if (!r.contains("search") || r.at("search").is_null() || r.at("search").at("tried").get<std::size_t>() == 0) {
+        std::cerr << "audit: FAIL R2 " << key << ": not reproduced and not searched\n";
+        ++problems;
+      }
+    }
+    if (r.at("erratum").is_string()) {
+      const std::string id = r.at("erratum").get<std::string>();
+      rows_of[id].push_back(key);
+      if (verdict == "erratum" && accepted == 0) {
+        std::cerr << "audit: FAIL R3 " << key << ": erratum without an accepted reproducing reading\n";
+        ++problems;
+      }
+      if (verdict == "erratum" && accepted > 1 && meta.count(id) && meta.at(id).unique) {
+        std::cerr << "audit: FAIL R4 " << key << ": " << accepted << " readings reproduce the print; mark "
+                  << id << " unique = no\n";
+        ++problems;
+      }
+    }
+  }
+
+  // Impact entries written by the programs.
+  std::map<std::string, json> impact_of;
+  if (fs::exists(out / "records" / "impact"))
+    for (const auto& entry : fs::directory_iterator(out / "records" / "impact")) {
+      if (entry.path().extension() != ".json") continue;
+      std::ifstream in(entry.path());
+      for (auto& i : json::parse(in)) {
+        const std::string id = i.at("erratum").get<std::string>();
+        if (!meta.count(id)) {
+          std::cerr << "audit: FAIL impact of unknown erratum " << id << '\n';
+          ++problems;
+          continue;
+        }
+        if (!impact_of.count(id)) impact_of[id] = json::array();
+        impact_of[id].push_back(i);
+      }
+    }
+
+  // Children of each erratum (those that inherit from it).
+  std::map<std::string, std::vector<std::string>> children;
+  for (const auto& id : order)
+    for (const auto& parent : meta.at(id).inherits) children[parent].push_back(id);
+  std::function<void(const std::string&, std::vector<std::string>&)> downstream =
+      [&](const std::string& id, std::vector<std::string>& acc) {
+        for (const auto& c : children[id]) {
+          for (const auto& k : rows_of[c]) acc.push_back(k);
+          if (impact_of.count(c))
+            for (const auto& i : impact_of.at(c)) acc.push_back(i.at("key").get<std::string>());
+          downstream(c, acc);
+        }
+      };
+
+  json ej = json::array();
+  std::ostringstream md, dot;
+  md << "\n## Root errata\n\n"
+     << "Each independent error of the thesis (an erratum that inherits from no other), its kind, the "
+        "rows it explains directly, the rows and claims it propagates to (through the errata that "
+        "inherit from it and through the recomputed impact) and whether a conclusion of the thesis "
+        "changes when the corrected value is carried downstream. Machine-readable: `errata.json`; "
+        "evidence: docs/errata.md.\n\n"
+     << "| root erratum | kind | rows explained | propagates to | conclusion changed | smallest reading |\n"
+     << "|---|---|---|---|---|---|\n";
+  dot << "digraph errata {\n  rankdir=LR;\n  node [fontsize=10, fontname=\"sans\"];\n";
+  std::size_t roots = 0, changed = 0;
+  for (const auto& id : order) {
+    const Meta& m = meta.at(id);
+    json impact = impact_of.count(id) ? impact_of.at(id) : json::array();
+    bool conclusion = false;
+    for (const auto& i : impact) conclusion = conclusion || i.at("conclusion_changed").get<bool>();
+    std::vector<std::string> prop;
+    downstream(id, prop);
+    for (const auto& i : impact) prop.push_back(i.at("key").get<std::string>());
+    std::sort(prop.begin(), prop.end());
+    prop.erase(std::unique(prop.begin(), prop.end()), prop.end());
+    ej.push_back({{"id", id},
+                  {"kind", m.kind},
+                  {"inherits", m.inherits},
+                  {"rows", rows_of[id]},
+                  {"impact", impact},
+                  {"conclusion_changed", conclusion},
+                  {"note", m.note},
+                  {"title", titles.count(id) ? titles.at(id) : ""},
+                  {"unique", m.unique},
+                  {"smallest_reading", m.smallest},
+                  {"transcription", m.transcription},
+                  {"propagates_to", prop}});
+    const bool root = m.inherits.empty();
+    dot << "  \"" << id << "\" [shape=box, style=" << (root ? "\"filled,bold\"" : "filled")
+        << ", fillcolor=\"" << (conclusion ? "#f4a582" : root ? "#fddbc7" : "#f7f7f7") << "\"];\n";
+    for (const auto& p : m.inherits) dot << "  \"" << p << "\" -> \"" << id << "\" [style=dashed];\n";
+    for (const auto& k : rows_of[id]) dot << "  \"" << id << "\" -> \"" << k << "\";\n";
+    for (const auto& i : impact)
+      dot << "  \"" << i.at("key").get<std::string>() << "\" [shape=" << (i.at("conclusion_changed").get<bool>() ? "doubleoctagon" : "diamond")
+          << "];\n  \"" << id << "\" -> \"" << i.at("key").get<std::string>() << "\" [color=\"#b2182b\"];\n";
+    if (!root) continue;
+    ++roots;
+    changed += conclusion ? 1 : 0;
+    std::string direct, down;
+    for (const auto& k : rows_of[id]) direct += (direct.empty() ? "" : ", ") + ("`" + k + "`");
+    for (const auto& k : prop) down += (down.empty() ? "" : ", ") + ("`" + k + "`");
+    md << "| " << id << " | " << m.kind << " | " << (direct.empty() ? "— (equation only)" : direct) << " | "
+       << (down.empty() ? "—" : down) << " | " << (conclusion ? "**yes**" : "no") << " | "
+       << cell(json(m.smallest)) << " |\n";
+  }
+  dot << "}\n";
+  md << "\n" << roots << " root errata of " << order.size() << " erratum ids; " << changed
+     << " change a conclusion when corrected. Graph (boxes: errata, bold = root, dark = conclusion "
+        "changed; dashed: inherits; ellipses: rows citing the erratum; diamonds: recomputed impact, "
+        "double octagon where a conclusion changes): `figures/errata.dot`.\n\n";
+  fs::create_directories(out / "figures");
+  std::ofstream(out / "figures" / "errata.dot") << dot.str();
+  std::ofstream(out / "errata.json") << ej.dump(2) << '\n';
+  static const bool have_dot = std::system("command -v dot >/dev/null 2>&1") == 0;
+  if (have_dot) {
+    const std::string cmd = "dot -Tsvg '" + (out / "figures" / "errata.dot").string() + "' -o '" +
+                            (out / "figures" / "errata.svg").string() + "'";
+    if (std::system(cmd.c_str()) == 0) md << "\\image html errata.svg\n\n";
+  }
+  return {md.str()};
+}
+
+std::string cell(const json& v, int digits) {
   if (v.is_null()) return "—";
   if (v.is_number()) {
     std::ostringstream s;
@@ -60,13 +316,15 @@ std::string cell(const json& v, int digits = 6) {
 
 int main(int argc, char** argv) try {
   fs::path ledger_dir = WALTERS_LEDGER_DIR, out = WALTERS_DEFAULT_AUDIT_DIR,
-           errata = WALTERS_ERRATA_MD, items_file = WALTERS_ITEMS_TSV;
+           errata = WALTERS_ERRATA_MD, items_file = WALTERS_ITEMS_TSV,
+           kinds_file = WALTERS_ERRATA_TSV;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--ledger") ledger_dir = argv[i + 1];
     else if (flag == "--out") out = argv[i + 1];
     else if (flag == "--errata") errata = argv[i + 1];
     else if (flag == "--items") items_file = argv[i + 1];
+    else if (flag == "--errata-kinds") kinds_file = argv[i + 1];
     else throw std::invalid_argument("unknown option " + flag);
   }
 
@@ -128,6 +386,10 @@ int main(int argc, char** argv) try {
     }
 
   fs::create_directories(out);
+  const ErrataSummary errata_summary = errata_and_rules(all, errata, kinds_file, out, problems);
+  by_section.clear(); // again, with the claim citations added by errata_and_rules
+  for (std::size_t i = 0; i < ledger.size(); ++i)
+    by_section[section_of(ledger[i].source, item_section)].push_back(all[i]);
   std::ofstream(out / "audit.json") << all.dump(2) << '\n';
 
   std::ofstream md(out / "audit.md");
@@ -140,6 +402,7 @@ int main(int argc, char** argv) try {
      << "| verdict | rows |\n|---|---|\n";
   for (const auto& v : walters::audit::verdicts()) md << "| " << v << " | " << counts[v] << " |\n";
   if (counts.count("missing")) md << "| (no record) | " << counts["missing"] << " |\n";
+  md << errata_summary.markdown;
   for (const auto& [section, rows] : by_section) {
     md << "\n## Section " << section << "\n\n"
        << "| source | quantity | printed | computed | tolerance | unit | verdict | erratum | function | note |\n"
@@ -148,10 +411,21 @@ int main(int argc, char** argv) try {
       std::string fn = r.at("function").get<std::string>();
       if (!fn.empty()) fn += "()";
       std::string note = r.at("note").get<std::string>();
-      for (const auto& v : r.at("variants"))
-        if (v.at("matches_printed").get<bool>())
-          note += (note.empty() || note.back() == '.' ? " " : ". ") + std::string("Reading that matches the print: ") +
-                  v.at("label").get<std::string>() + " = " + cell(v.at("computed")) + ".";
+      for (const auto& v : r.at("variants")) {
+        if (!v.at("matches_printed").get<bool>()) continue;
+        const std::string label = v.at("label").get<std::string>();
+        const bool rejected = v.contains("rejected_because") && v.at("rejected_because").is_string();
+        if (rejected && label.rfind("search: ", 0) == 0) continue; // summarised below
+        note += (note.empty() || note.back() == '.' ? " " : ". ") +
+                std::string(rejected ? "Reading that matches the print, rejected: " : "Reading that matches the print: ") +
+                label + " = " + cell(v.at("computed")) +
+                (rejected ? " (" + v.at("rejected_because").get<std::string>() + ")" : std::string()) + ".";
+      }
+      if (r.contains("search") && r.at("search").is_object())
+        note += (note.empty() || note.back() == '.' ? " " : ". ") + std::string("Reading search: ") +
+                std::to_string(r.at("search").at("tried").get<std::size_t>()) + " readings tried, " +
+                std::to_string(r.at("search").at("hits").get<std::size_t>()) +
+                " reproduce the print (listed in audit.json).";
       md << "| " << cell(r.at("source")) << " | " << cell(r.at("quantity")) << " | "
          << cell(r.at("printed")) << " | " << cell(r.at("computed")) << " | "
          << cell(r.at("tolerance"), 3) << " | " << cell(r.at("unit")) << " | " << cell(r.at("verdict"))
