@@ -249,6 +249,19 @@ int main(int argc, char** argv) {
                   " (threshold chosen here: 10 %). With the thesis's printed moment and printed slope " +
                   num(c.table_5_2_printed_slope, 3) + ": " + num(ratio_printed, 3) + ". Per degree of FVS incidence: " +
                   num(ratio / 3.0, 3));
+      // Impact (issue 13): the conclusion "small enough to ignore" with the thesis's printed
+      // slopes and moments against the corrected ones, and with the station at 102 ft.
+      audit.impact({"E-T5.1-CLA-SWAP", "S5.1.2/claim/small/" + c.name,
+                    "downwash moment / surface moment, " + c.name, ratio_printed, ratio,
+                    (std::abs(ratio_printed) < threshold) != (std::abs(ratio) < threshold),
+                    "as printed: the printed moment over the surface moment with the printed Table 5.1 slope " +
+                        num(c.table_5_2_printed_slope, 3) + "; corrected: computed moment and slope " + num(c.s->cla, 4) +
+                        "; threshold 10 %"});
+      const double ratio_102 = dw_102.moment(c.panel, rho, V1, c.panel == BoxPanel::ahs ? ahs.cla : side.cla) / surface;
+      audit.impact({"E-VORTEX-VORTEX1-ROW200", "S5.1.2/claim/small/" + c.name,
+                    "downwash moment / surface moment, " + c.name, ratio, ratio_102,
+                    (std::abs(ratio) < threshold) != (std::abs(ratio_102) < threshold),
+                    "as printed: the thesis's station (theta of Vortex1's row 200); corrected: the vortex at 102 ft"});
       // Like for like: the rolling moment the same panel makes about the body axis at alpha_n.
       const double roll_arm = c.panel == BoxPanel::ahs ? box.l_y * box.l_y : side_roll_arm;
       const double equivalent = integral[c.panel] / roll_arm; // rad

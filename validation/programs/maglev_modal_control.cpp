@@ -221,6 +221,13 @@ int main(int argc, char** argv) {
                 mg::solve_pitch_bending(b, ba, 0, k, 0, 1.0).delta_ddot * b,
                 f, "with (3.90) as printed, M_S = k delta gives B delta'' = +4/3 k delta: the spring would be destabilising; "
                    "with theta'' - delta'' it gives -4 k delta (restoring)");
+    // Impact (issue 13): the thesis's results use the printed (3.91), which is right for the
+    // corrected (3.90), so no printed result moves; the as-printed (3.90) only flips the spring.
+    audit.impact({"E-MAGLEV-390-SIGN", "Eq3.90/spring-restoring-as-printed", "B delta'' per unit delta from M_S = k delta",
+                  mg::solve_pitch_bending(b, ba, 0, k, 0, 1.0).delta_ddot * b,
+                  mg::separate_printed(b, 0.0, k).delta_ddot * b, false,
+                  "as printed (3.90): destabilising spring; corrected (= the printed (3.91) the thesis integrates): "
+                  "restoring. The Section 5.1.3 results rest on (3.91), so they are not affected"});
     // B_A = B / 2 for two equal uniform halves of a slender body of length L (about the joint).
     const double len = 110.0, mass = p.mass;
     const double b_full = mass * len * len / 12.0;
@@ -237,6 +244,10 @@ int main(int argc, char** argv) {
                 "printed M_A_aft = (1/2)[(1/2) rho S_w C_La {...}] is a force (lbf), not a moment; the project multiplies by l_w like M_A and M_C");
     mg::MaglevState x;
     const double no_t = mg::rigid_body_rates(p, x, {}, {}, false).u;
+    audit.impact({"E-MAGLEV-TERMS", "Eq3.76/X-trim-without-T", "u-dot at trim (ft/s^2)", no_t,
+                  mg::rigid_body_rates(p, x, {}, {}, true).u, false,
+                  "without T the vehicle decelerates; with T_0 = (D_A + D_M)/n_P it trims. The thesis's maglev "
+                  "parameters are not stated, so its figures cannot be recomputed with the printed equations"});
     audit.claim("Eq3.76/X-trim-without-T", std::abs(no_t) < 1e-9, no_t, "walters::maglev::rigid_body_rates",
                 "Eq. (3.76) as printed omits the thrust T defined under it: at trim u-dot = -(D_A + D_M)/m = " + fmt(no_t) +
                     " ft/s^2; the project adds +T");

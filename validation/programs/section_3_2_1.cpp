@@ -204,6 +204,10 @@ int main(int argc, char** argv) {
                   2.0 / pi * (walters::audit::printed_value(*audit.row("S3.2.1/flap/trap/I1").printed) +
                               walters::audit::printed_value(*audit.row("S3.2.1/flap/trap/I2").printed)));
     audit.tried(kt, "as-printed chord law", aero::strip_flap_effectiveness(cf, cr, lam, aero::ChordLaw::as_printed));
+    audit.impact({"E-WINGS-FLAP-CHORD", kt, "flap effectiveness tau of the example wing",
+                  aero::strip_flap_effectiveness(cf, cr, lam, aero::ChordLaw::as_printed),
+                  aero::strip_flap_effectiveness(cf, cr, lam), false,
+                  "printed chord law against the trapezoid; tau is not used later in the thesis"});
     audit.tried(kt, "quadrature at the printed k1 = 1/3, k2 = -1.667", aero::flap_effectiveness_from_integrals(quad_printed_inputs));
   }
 

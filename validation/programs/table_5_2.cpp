@@ -184,6 +184,39 @@ int main(int argc, char** argv) {
       const double ratio = std::abs(lumped.moment) / std::abs(real.moment);
       if (ratio > worst_moment) { worst_moment = ratio; worst_moment_surface = n; }
     }
+    // Impact (issue 13): the same two claims with Table 5.1 as printed (exchanged slopes,
+    // E-T5.1-CLA-SWAP; the FVS area from the rounded AR, E-T5.1-FVS-AREA).
+    double worst_force_p = 0.0, worst_moment_p = 0.0;
+    for (int n : {1, 2, 3, 4, 6}) {
+      const auto& s = surface.at(n);
+      const int roll_sign = n == 2 ? 1 : n == 3 ? -1 : 0;
+      const auto lumped = walters::maglev::lumped_surface_contribution(sim, n, alpha);
+      const auto real = walters::maglev::surface_contribution(sim.density, sim.speed, printed_area.at(n),
+                                                              printed_slope.at(n), l1, y0_over_s * s.span,
+                                                              roll_sign, alpha);
+      worst_force_p = std::max(worst_force_p, std::abs(lumped.force) / std::abs(real.force));
+      worst_moment_p = std::max(worst_moment_p, std::abs(lumped.moment) / std::abs(real.moment));
+    }
+    audit.impact({"E-T5.1-CLA-SWAP", "T5.2/claim/forces-conservative", "largest |simulation force| / |surface force|",
+                  worst_force_p, worst_force, (worst_force_p <= 1.0) != (worst_force <= 1.0),
+                  "as printed: Table 5.1 slopes and areas as printed; corrected: recomputed Table 5.1"});
+    audit.impact({"E-T5.1-CLA-SWAP", "T5.2/claim/moments-conservative", "largest |simulation moment| / |surface moment|",
+                  worst_moment_p, worst_moment, (worst_moment_p <= 1.0) != (worst_moment <= 1.0),
+                  "as printed: Table 5.1 slopes and areas as printed; corrected: recomputed Table 5.1"});
+    {
+      const auto& s4 = surface.at(4);
+      const auto f = [&](double slope) {
+        return walters::maglev::surface_contribution(sim.density, sim.speed, s4.area, slope, l1, 0.0, 0, alpha).force;
+      };
+      audit.impact({"E-T5.1-CLA-SWAP", "T5.2/a4/thesis/force", "APVS force at 1 deg (lb)", f(printed_slope.at(4)),
+                    f(s4.lift_slope), false, "printed slope 1.48 against the corrected 2.649: the force is 1.79 times larger"});
+      const auto& s1 = surface.at(1);
+      const auto g = [&](double area) {
+        return walters::maglev::surface_contribution(sim.density, sim.speed, area, s1.lift_slope, l1, 0.0, 0, alpha).force;
+      };
+      audit.impact({"E-T5.1-FVS-AREA", "T5.2/a1/thesis/force", "FVS force at 1 deg (lb)", g(printed_area.at(1)),
+                    g(s1.area), false, "printed area 88.9 against 88.825 ft^2"});
+    }
     audit.claim("T5.2/claim/forces-conservative", worst_force <= 1.0, worst_force,
                 "walters::maglev::lumped_surface_contribution",
                 "largest ratio |simulation force| / |surface force| over the five rows (corrected Table 5.1): " + fmt(worst_force));

@@ -279,6 +279,26 @@ int main(int argc, char** argv) {
              fmt(c.flex_spread_db) + " dB (as-printed model " + fmt(cp.flex_spread_db) + " dB, relative-wind gust " +
              fmt(cr.flex_spread_db) + " dB, Eq. (3.60) polar " + fmt(cq.flex_spread_db) + " dB); largest over the grid " + fmt(worst_spread) + " dB.");
 
+  // --- Impact (issue 13): the control claims from the printed model against the corrected one.
+  {
+    const std::string id = "E-TOWED-FROM-PRINTED";
+    const std::string why = "as printed: Eq. (3.75) from the printed derivatives; corrected: from the geometry; "
+                            "nominal Bryson maxima";
+    auto b = [](bool v) { return v ? 1.0 : 0.0; };
+    audit.impact({id, "S5.2.2/stabilisable/eta", "(A, B_eta) stabilisable, 1 = yes", b(cp.stab_eta), b(c.stab_eta),
+                  cp.stab_eta != c.stab_eta, why});
+    audit.impact({id, "S5.2.2/stabilisable/eta-xi", "(A, [B_eta B_xi]) stabilisable, 1 = yes", b(cp.stab_both),
+                  b(c.stab_both), cp.stab_both != c.stab_both, why});
+    audit.impact({id, "S5.2.2/closed-loop-stable", "largest closed-loop real part (1/s)", cp.max_re, c.max_re,
+                  (cp.max_re < 0) != (c.max_re < 0), why});
+    for (int i = 0; i < 3; ++i)
+      audit.impact({id, fig_keys[i], "flexible peak reduction by xi (dB)", cp.peak_drop_db[i], c.peak_drop_db[i],
+                    cp.damped[i] != c.damped[i], why});
+    audit.impact({id, "S5.2.2/no-flex-effect", "largest spread of |w/w_F| over k (dB)", cp.flex_spread_db,
+                  c.flex_spread_db, (cp.flex_spread_db < threshold_db) != (c.flex_spread_db < threshold_db),
+                  why + "; threshold 3 dB"});
+  }
+
   // --- Figures 5-18 to 5-20 -------------------------------------------------------------------
   const char* fig_names[3] = {"fig_5-18", "fig_5-19", "fig_5-20"};
   std::vector<std::vector<double>> table_rows;

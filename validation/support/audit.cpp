@@ -207,7 +207,7 @@ Record& Session::explain(const std::string& key, const std::string& erratum_id,
   Record& r = records_.at(key);
   const bool matches =
       std::abs(variant_value - printed_value(*r.row.printed)) <= r.tolerance.value_or(0.0);
-  r.variants.push_back({label, variant_value, matches});
+  r.variants.push_back({label, variant_value, matches, ""});
   if (matches && r.verdict == "not-reproduced") {
     r.verdict = "erratum";
     r.erratum = erratum_id;

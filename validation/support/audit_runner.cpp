@@ -247,6 +247,17 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     json impact = impact_of.count(id) ? impact_of.at(id) : json::array();
     bool conclusion = false;
     for (const auto& i : impact) conclusion = conclusion || i.at("conclusion_changed").get<bool>();
+    // A conclusion changed by an erratum that inherits from this one counts for this one too.
+    std::function<bool(const std::string&)> child_changed = [&](const std::string& e) {
+      for (const auto& c : children[e]) {
+        if (impact_of.count(c))
+          for (const auto& i : impact_of.at(c))
+            if (i.at("conclusion_changed").get<bool>()) return true;
+        if (child_changed(c)) return true;
+      }
+      return false;
+    };
+    const bool via_children = child_changed(id);
     std::vector<std::string> prop;
     downstream(id, prop);
     for (const auto& i : impact) prop.push_back(i.at("key").get<std::string>());
@@ -263,7 +274,8 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
                   {"unique", m.unique},
                   {"smallest_reading", m.smallest},
                   {"transcription", m.transcription},
-                  {"propagates_to", prop}});
+                  {"propagates_to", prop},
+                  {"downstream_conclusion_changed", conclusion || via_children}});
     const bool root = m.inherits.empty();
     dot << "  \"" << id << "\" [shape=box, style=" << (root ? "\"filled,bold\"" : "filled")
         << ", fillcolor=\"" << (conclusion ? "#f4a582" : root ? "#fddbc7" : "#f7f7f7") << "\"];\n";
@@ -274,12 +286,13 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
           << "];\n  \"" << id << "\" -> \"" << i.at("key").get<std::string>() << "\" [color=\"#b2182b\"];\n";
     if (!root) continue;
     ++roots;
-    changed += conclusion ? 1 : 0;
+    changed += conclusion || via_children ? 1 : 0;
     std::string direct, down;
     for (const auto& k : rows_of[id]) direct += (direct.empty() ? "" : ", ") + ("`" + k + "`");
     for (const auto& k : prop) down += (down.empty() ? "" : ", ") + ("`" + k + "`");
     md << "| " << id << " | " << m.kind << " | " << (direct.empty() ? "— (equation only)" : direct) << " | "
-       << (down.empty() ? "—" : down) << " | " << (conclusion ? "**yes**" : "no") << " | "
+       << (down.empty() ? "—" : down) << " | "
+       << (conclusion ? "**yes**" : via_children ? "**yes** (through an inheriting erratum)" : "no") << " | "
        << cell(json(m.smallest)) << " |\n";
   }
   dot << "}\n";
