@@ -269,6 +269,42 @@ int main(int argc, char** argv) {
                 "walters::maglev::aft_magnetic_moment",
                 "printed sum n = n_L/2..n_L with share mg/((n_L/2) cos theta_c) gives dM_M_aft/d delta = " + fmt(s_pr) +
                     " lbf ft/rad, twice the aft coils' own " + fmt(s_ok) + " (ratio shown); equal at the nominal gap only");
+    // Lateral set (3.79)-(3.81), (3.83), (3.85), (3.87) (issue 13): unaffected by bending, and
+    // decoupled from the longitudinal set at zero roll, yaw and side motion (central differences).
+    {
+      using Field = double mg::MaglevState::*;
+      const Field lat[] = {&mg::MaglevState::y, &mg::MaglevState::phi, &mg::MaglevState::psi,
+                           &mg::MaglevState::v, &mg::MaglevState::p,   &mg::MaglevState::r};
+      const Field lon[] = {&mg::MaglevState::z, &mg::MaglevState::theta, &mg::MaglevState::u,
+                           &mg::MaglevState::w, &mg::MaglevState::q};
+      auto d = [&](bool flexible, Field out, Field in) {
+        const double step = 1e-6;
+        mg::MaglevState a, bb;
+        a.*in += step;
+        bb.*in -= step;
+        auto f = [&](const mg::MaglevState& x) {
+          return flexible ? mg::flexible_rates(pp, x, {}, {}) : mg::rigid_body_rates(pp, x, {}, {});
+        };
+        return (f(a).*out - f(bb).*out) / (2 * step);
+      };
+      double own = 0.0, bend = 0.0, cross = 0.0;
+      for (Field o : lat)
+        for (Field i : lat) own = std::max(own, std::abs(d(false, o, i)));
+      for (Field o : lat)
+        for (Field i : {&mg::MaglevState::delta, &mg::MaglevState::nu}) bend = std::max(bend, std::abs(d(true, o, i)));
+      for (Field o : lat)
+        for (Field i : lon) cross = std::max(cross, std::abs(d(false, o, i)));
+      for (Field o : lon)
+        for (Field i : lat) cross = std::max(cross, std::abs(d(false, o, i)));
+      audit.claim("S3.3.2/lateral/unaffected-by-bending", bend <= 1e-9 * own, bend / own, "walters::maglev::flexible_rates",
+                  "largest |d(lateral rate)/d(delta, nu)| of the 7-DOF model at trim over the largest lateral-lateral "
+                  "derivative " + fmt(own) + " (threshold 1e-9): the rear-coil gap changes of a cant pair are equal, "
+                  "so their side forces and yaw moments cancel");
+      audit.claim("S3.3.2/lateral/decoupled", cross <= 1e-9 * own, cross / own, "walters::maglev::rigid_body_rates",
+                  "largest cross derivative between the lateral (y, phi, psi, v, p, r) and longitudinal (z, theta, u, w, q) "
+                  "sets at trim over the largest lateral-lateral derivative (threshold 1e-9); the hand linearisation "
+                  "of the lateral set is checked in tests/maglev/test_lateral_equations.cpp");
+    }
   }
 
   // ------------------------------------------------------------------ designs and Bode plots
