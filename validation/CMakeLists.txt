@@ -65,3 +65,16 @@ add_custom_target(coverage
   COMMAND walters_coverage --out "${WALTERS_AUDIT_DIR}"
   COMMENT "Thesis coverage" VERBATIM USES_TERMINAL)
 add_dependencies(coverage walters_coverage audit)
+
+# The runner's verdict rules can fail: one case per rule (validation/rules/README.md).
+foreach(case_expect IN ITEMS ok:pass r4-marked:pass r1:R1 r2:R2 r3:R3 r4:R4 r5:R5)
+  string(REPLACE ":" ";" pair "${case_expect}")
+  list(GET pair 0 case)
+  list(GET pair 1 expect)
+  add_test(NAME validation.rules.${case}
+           COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:walters_audit_runner>
+                   -DCASE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/rules/${case} -DCOMMON=${CMAKE_CURRENT_SOURCE_DIR}/rules/common
+                   -DWORK=${PROJECT_BINARY_DIR}/rules-test/${case} -DEXPECT=${expect}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/rules/run_case.cmake)
+  set_tests_properties(validation.rules.${case} PROPERTIES LABELS validation)
+endforeach()
