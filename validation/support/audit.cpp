@@ -142,22 +142,7 @@ double printed_value(const std::string& text) {
   return v;
 }
 
-double half_unit_tolerance(const std::string& text) {
-  (void)printed_value(text);
-  const auto e = text.find_first_of("eE");
-  const std::string mantissa = text.substr(0, e);
-  const int exponent = e == std::string::npos ? 0 : std::stoi(text.substr(e + 1));
-  const auto dot = mantissa.find('.');
-  int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
-  if (dot == std::string::npos) {
-    // An integer's trailing zeros are placeholders ("58000" is known to the thousand), except
-    // that a lone "0" is known to the unit.
-    const auto last = mantissa.find_last_not_of('0');
-    if (last != std::string::npos && last + 1 < mantissa.size() && std::isdigit(static_cast<unsigned char>(mantissa[last])))
-      decimals = -static_cast<int>(mantissa.size() - last - 1);
-  }
-  return 0.5 * std::pow(10.0, exponent - decimals);
-}
+double half_unit_tolerance(const std::string& text) { return search_detail::half_unit(text); }
 
 Session::Session(std::string program, int argc, char** argv)
     : program_(std::move(program)), out_(WALTERS_DEFAULT_AUDIT_DIR), errata_(WALTERS_ERRATA_MD) {
@@ -245,7 +230,7 @@ Record& Session::search(const std::string& key, const std::vector<SearchInput>& 
                            " at the unchanged inputs, the row " + format_number(*r.computed, 10));
   r.search = SearchSummary{res.tried, res.near, res.hits.size()};
   for (const auto& h : res.hits) {
-    std::string label = "search: " + h.label;
+    std::string label = std::string(h.slips == 1 ? "search: 1 slip: " : "search: 2 slips: ") + h.label;
     if (h.target != printed_value(*r.row.printed)) label += " (compared with " + format_number(h.target, 8) + ")";
     std::string why = judge ? judge(h, res) : chance_statement(h, res);
     if (why.empty()) why = chance_statement(h, res);

@@ -300,6 +300,30 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
      << " change a conclusion when corrected. Graph (boxes: errata, bold = root, dark = conclusion "
         "changed; dashed: inherits; ellipses: rows citing the erratum; diamonds: recomputed impact, "
         "double octagon where a conclusion changes): `figures/errata.dot`.\n\n";
+  // The systematic reading search, row by row.
+  md << "## Reading search\n\n"
+     << "Every row searched with the catalogue of slips of `validation/support/reading_search.hpp` (alone "
+        "and in pairs): the readings tried, those that reproduce the print (one slip / two slips), the number "
+        "chance alone would give (a tenth of the readings within ten tolerances) and the verdict.\n\n"
+     << "| key | readings tried | hits (1 slip / 2 slips) | expected by chance | verdict |\n|---|---|---|---|---|\n";
+  std::size_t searched = 0, total_tried = 0;
+  for (const auto& r : all) {
+    if (!r.contains("search") || !r.at("search").is_object()) continue;
+    ++searched;
+    std::size_t one = 0, two = 0;
+    for (const auto& v : r.at("variants")) {
+      const std::string l = v.at("label").get<std::string>();
+      if (l.rfind("search: 1 slip", 0) == 0) ++one;
+      if (l.rfind("search: 2 slips", 0) == 0) ++two;
+    }
+    const auto& se = r.at("search");
+    total_tried += se.at("tried").get<std::size_t>();
+    std::ostringstream chance;
+    chance << std::setprecision(3) << se.at("near").get<double>() / 10.0;
+    md << "| `" << r.at("key").get<std::string>() << "` | " << se.at("tried").get<std::size_t>() << " | " << one
+       << " / " << two << " | " << chance.str() << " | " << cell(r.at("verdict")) << " |\n";
+  }
+  md << "\n" << searched << " rows searched, " << total_tried << " readings in all.\n\n";
   fs::create_directories(out / "figures");
   std::ofstream(out / "figures" / "errata.dot") << dot.str();
   std::ofstream(out / "errata.json") << ej.dump(2) << '\n';

@@ -14,9 +14,11 @@
 //     by one or two places (the value the thesis meant to print differs from the typeset one);
 //   - every combination of two of these that act on different things (two inputs, an input and
 //     the result, the result and the print, ...).
-// `tried` counts the distinct readings evaluated. `near` counts the readings within ten
+// `tried` counts the distinct readings evaluated (a change that leaves the value unchanged is
+// not a reading). `near` counts the readings within ten
 // tolerances of the print; near/10 estimates how many hits chance alone would give.
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstddef>
@@ -139,7 +141,28 @@ inline std::vector<ValueMove> result_moves() {
   return out;
 }
 
-// The printed text with two adjacent digits exchanged, or the decimal point moved.
+/// Half a unit in the last printed digit, the audit's tolerance rule (see docs/audit-format.md):
+/// "2.64" -> 0.005, "0" -> 0.5; an integer's trailing zeros are placeholders ("58000" -> 500).
+inline double half_unit(const std::string& text) {
+  std::size_t used = 0;
+  (void)std::stod(text, &used);
+  if (used != text.size()) throw std::invalid_argument("not a plain number: '" + text + "'");
+  const auto e = text.find_first_of("eE");
+  const std::string mantissa = text.substr(0, e);
+  const int exponent = e == std::string::npos ? 0 : std::stoi(text.substr(e + 1));
+  const auto dot = mantissa.find('.');
+  int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  if (dot == std::string::npos) {
+    const auto last = mantissa.find_last_not_of('0');
+    if (last != std::string::npos && last + 1 < mantissa.size() &&
+        std::isdigit(static_cast<unsigned char>(mantissa[last])))
+      decimals = -static_cast<int>(mantissa.size() - last - 1);
+  }
+  return 0.5 * std::pow(10.0, exponent - decimals);
+}
+
+// The printed text with two adjacent digits exchanged (tolerance of the exchanged text), or
+// the decimal point moved (tolerance scaled with it).
 inline std::vector<PrintMove> print_moves(const std::string& printed, double tolerance) {
   std::vector<PrintMove> out;
   const double p = std::stod(printed);
@@ -149,7 +172,7 @@ inline std::vector<PrintMove> print_moves(const std::string& printed, double tol
       continue;
     std::string t = printed;
     std::swap(t[i], t[i + 1]);
-    out.push_back({std::stod(t), tolerance, "printed digits " + printed.substr(i, 2) + " transposed (" + t + " meant)"});
+    out.push_back({std::stod(t), tolerance * half_unit(t) / half_unit(printed), "printed digits " + printed.substr(i, 2) + " transposed (" + t + " meant)"});
   }
   for (int shift : {-2, -1, 1, 2}) {
     const double s = std::pow(10.0, shift);
@@ -206,18 +229,27 @@ inline SearchResult search_readings(const std::string& printed, double tolerance
     for (const auto& m : vm) check(v * m.factor, print, tolerance, label + " + " + m.label, 2);
     for (const auto& m : pm) check(v, m.target, m.tolerance, label + " + " + m.label, 2);
   };
-  for (const auto& m : im) {
+  // A change that leaves the value as it was (an input the row does not depend on, the sign of
+  // a squared input) is no reading and is not counted; nor is a pair one of whose changes does
+  // nothing.
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); };
+  std::vector<double> single(im.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < im.size(); ++i) {
     auto x = base;
-    x[m.input] = m.value;
-    after_inputs(eval(x), m.label, 1);
+    x[im[i].input] = im[i].value;
+    single[i] = eval(x);
+    if (same(single[i], v0)) continue;
+    after_inputs(single[i], im[i].label, 1);
   }
   for (std::size_t a = 0; a < im.size(); ++a)
     for (std::size_t b = a + 1; b < im.size(); ++b) {
-      if (im[a].input == im[b].input) continue;
+      if (im[a].input == im[b].input || same(single[a], v0) || same(single[b], v0)) continue;
       auto x = base;
       x[im[a].input] = im[a].value;
       x[im[b].input] = im[b].value;
-      after_inputs(eval(x), im[a].label + " + " + im[b].label, 2);
+      const double v = eval(x);
+      if (same(v, single[a]) || same(v, single[b])) continue;
+      after_inputs(v, im[a].label + " + " + im[b].label, 2);
     }
   // The result and the print alone, and in pairs.
   for (std::size_t a = 0; a < vm.size(); ++a) {
