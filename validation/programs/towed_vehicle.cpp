@@ -215,8 +215,17 @@ int main(int argc, char** argv) {
         {"S5.2.1/MAd_B", [&](const Derived& d) { return q(d) * d.S * d.l * d.sa / d.B; }},
         {"S5.2.1/MAn_B", [&](const Derived& d) { return h(d) * d.S * d.l * d.l * d.sa / d.B; }},
         {"S5.2.1/Me_B", [&](const Derived& d) { return q(d) * d.S * d.l * rF(d) * sF(d) * d.cs / d.B; }}};
-    for (const auto& [key, formula] : formulas)
-      audit.search(key, inputs, [&](const std::vector<double>& x) { return formula(derive(x)); });
+    for (const auto& [key, formula] : formulas) {
+      const bool coarse_print = key == "S5.2.1/Md_B" || key == "S5.2.1/MAd_B";
+      audit.search(
+          key, inputs, [&](const std::vector<double>& x) { return formula(derive(x)); },
+          [&](const walters::audit::SearchHit& h, const walters::audit::SearchResult& r) {
+            return (coarse_print ? std::string("the print '3100' is known to +-50 only, and the readings that "
+                                               "match it leave the three-figure siblings unexplained; ")
+                                 : std::string()) +
+                   walters::audit::chance_statement(h, r);
+          });
+    }
   }
 
   const double Mxi_B = a.d.M_xi / B;

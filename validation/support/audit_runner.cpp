@@ -300,8 +300,9 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
      << " change a conclusion when corrected. Graph (boxes: errata, bold = root, dark = conclusion "
         "changed; dashed: inherits; ellipses: rows citing the erratum; diamonds: recomputed impact, "
         "double octagon where a conclusion changes): `figures/errata.dot`.\n\n";
+  std::ostringstream search_md;
   // The systematic reading search, row by row.
-  md << "## Reading search\n\n"
+  search_md << "## Reading search\n\n"
      << "Every row searched with the catalogue of slips of `validation/support/reading_search.hpp` (alone "
         "and in pairs): the readings tried, those that reproduce the print (one slip / two slips), the number "
         "chance alone would give (a tenth of the readings within ten tolerances) and the verdict.\n\n"
@@ -320,10 +321,10 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     total_tried += se.at("tried").get<std::size_t>();
     std::ostringstream chance;
     chance << std::setprecision(3) << se.at("near").get<double>() / 10.0;
-    md << "| `" << r.at("key").get<std::string>() << "` | " << se.at("tried").get<std::size_t>() << " | " << one
+    search_md << "| `" << r.at("key").get<std::string>() << "` | " << se.at("tried").get<std::size_t>() << " | " << one
        << " / " << two << " | " << chance.str() << " | " << cell(r.at("verdict")) << " |\n";
   }
-  md << "\n" << searched << " rows searched, " << total_tried << " readings in all.\n\n";
+  search_md << "\n" << searched << " rows searched, " << total_tried << " readings in all.\n\n";
   fs::create_directories(out / "figures");
   std::ofstream(out / "figures" / "errata.dot") << dot.str();
   std::ofstream(out / "errata.json") << ej.dump(2) << '\n';
@@ -333,7 +334,7 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
                             (out / "figures" / "errata.svg").string() + "'";
     if (std::system(cmd.c_str()) == 0) md << "\\image html errata.svg\n\n";
   }
-  return {md.str()};
+  return {md.str() + search_md.str()};
 }
 
 std::string cell(const json& v, int digits) {
