@@ -279,7 +279,30 @@ int main(int argc, char** argv) {
              fmt(c.flex_spread_db) + " dB (as-printed model " + fmt(cp.flex_spread_db) + " dB, relative-wind gust " +
              fmt(cr.flex_spread_db) + " dB, Eq. (3.60) polar " + fmt(cq.flex_spread_db) + " dB); largest over the grid " + fmt(worst_spread) + " dB.");
 
-  // --- Impact (issue 13): the control claims from the printed model against the corrected one.
+  // --- Impact (issue 13): the control claims from the printed model against the corrected one,
+  // and, for the one root erratum of the derivatives that can be isolated, from the derivatives
+  // computed with the rounded S = 0.42 m^2 (E-TOWED-S-ROUNDED) against the exact S = 0.416.
+  {
+    RingWingGeometry g42 = in.geometry;
+    g42.c = 0.42 / (2.0 * g42.R); // S = 2 R c = 0.42, ring slopes kept at the exact A
+    const TowedAerodynamics a42 = stability_derivatives(g42, in.flight, aero.slope_aft, aero.slope_fore,
+                                                        towed_inputs::dCm_dxi(), polar_induced_drag_factor(aero.A));
+    const SteadyFlight sf42{in.flight.u0, in.flight.L_v, a42.D_v};
+    std::vector<StateSpace> m42;
+    for (double k : ks) m42.push_back(towed_state_space(body, sf42, a42.d, k));
+    const ClaimsAt c42 = evaluate(m42, nominal, omega);
+    const std::string id = "E-TOWED-S-ROUNDED";
+    const std::string why = "as printed: derivatives from the rounded S = 0.42 m^2; corrected: S = 2Rc = 0.416 m^2; "
+                            "nominal Bryson maxima";
+    audit.impact({id, "S5.2.2/closed-loop-stable", "largest closed-loop real part (1/s)", c42.max_re, c.max_re,
+                  (c42.max_re < 0) != (c.max_re < 0), why});
+    for (int i = 0; i < 3; ++i)
+      audit.impact({id, fig_keys[i], "flexible peak reduction by xi (dB)", c42.peak_drop_db[i], c.peak_drop_db[i],
+                    c42.damped[i] != c.damped[i], why});
+    audit.impact({id, "S5.2.2/no-flex-effect", "largest spread of |w/w_F| over k (dB)", c42.flex_spread_db,
+                  c.flex_spread_db, (c42.flex_spread_db < threshold_db) != (c.flex_spread_db < threshold_db),
+                  why + "; threshold 3 dB"});
+  }
   {
     const std::string id = "E-TOWED-FROM-PRINTED";
     const std::string why = "as printed: Eq. (3.75) from the printed derivatives; corrected: from the geometry; "
