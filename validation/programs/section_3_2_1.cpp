@@ -150,6 +150,9 @@ int main(int argc, char** argv) {
     const std::string kk2 = "S3.2.1/flap/trap/k2";
     audit.compare(kk2, k2_thesis, "walters::aero::flap_taper_parameter", "k2 = lambda - 1 = 8.5/10.2 - 1, the thesis's definition");
     audit.explain(kk2, "E-WINGS-FLAP-EXAMPLE", "decimal point shifted: 10 (lambda - 1)", 10.0 * k2_thesis);
+    // Other forms equal to -5/3 at lambda = 5/6 (issue 13): the explanation is not unique.
+    audit.tried(kk2, "-2 lambda (equal to 10 (lambda - 1) because lambda = 5/6)", -2.0 * lam);
+    audit.tried(kk2, "printed k1 - 2 = 1/3 - 2", 1.0 / 3.0 - 2.0);
     audit.tried(kk2, "1 - 1/lambda", 1.0 - 1.0 / lam);
     audit.tried(kk2, "(c_t - c_r)/c_f", (ct - cr) / cf);
 
@@ -190,11 +193,17 @@ int main(int argc, char** argv) {
                        return which == 1 ? r.i1 : r.i2;
                      });
       // k2 (an erratum row): is the shifted decimal point the only reading of -1.667?
-      audit.search(kk2, {{"c_r", cr, 1}, {"c_t", ct, 1}, {"c_f", cf, 0}, {"lambda", lam, 3}},
-                   [base_lam = lam](const std::vector<double>& x) {
-                     const double l = x[3] != base_lam ? x[3] : x[1] / x[0];
-                     return l - 1.0;
-                   });
+      audit.search(
+          kk2, {{"c_r", cr, 1}, {"c_t", ct, 1}, {"c_f", cf, 0}, {"lambda", lam, 3}},
+          [base_lam = lam](const std::vector<double>& x) {
+            const double l = x[3] != base_lam ? x[3] : x[1] / x[0];
+            return l - 1.0;
+          },
+          [](const walters::audit::SearchHit& h, const walters::audit::SearchResult& r) {
+            return h.slips == 1 && h.label.find("decimal point shifted 1") != std::string::npos
+                       ? std::string("the accepted explanation itself (10 (lambda - 1)), found again by the search")
+                       : walters::audit::chance_statement(h, r);
+          });
     }
 
     const std::string kt = "S3.2.1/flap/trap/tau";
