@@ -69,6 +69,12 @@ BOOST_AUTO_TEST_CASE(a_pair_of_slips_is_found_and_counted_as_two) {
   BOOST_TEST(!has_hit(r, "a rounded to the printed precision", 1));
 }
 
+BOOST_AUTO_TEST_CASE(a_dropped_factor_is_found) {
+  // -rho U0 S C_D / m = -0.0672 with C_D = 0.08; without C_D it is -1 x 100 x 0.42 / 50 = -0.84.
+  const auto r = search_readings("-0.84", 0.005, {{"rho U0 S / m", -0.84, std::nullopt}, {"C_D", 0.08, 3}}, product);
+  BOOST_TEST(has_hit(r, "C_D dropped (a factor of 1)", 1));
+}
+
 BOOST_AUTO_TEST_CASE(a_unit_slip_is_found) {
   // 10 ft taken as metres: 10 / 0.3048 = 32.808 "ft".
   const auto r = search_readings("32.81", 0.005, {{"l", 10.0, std::nullopt}},

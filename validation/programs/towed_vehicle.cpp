@@ -135,13 +135,11 @@ int main(int argc, char** argv) {
   {
     const std::string key = "S5.2.1/Xu_m";
     const double rUS = in.flight.rho * in.flight.u0 * S_p;
-    audit.tried(key, "-rho U0 S C_D0 with S = 0.42, not divided by m", -rUS * in.flight.C_D0,
-                "needs two slips of different kinds (C_D0 for C_Dv, and no division by m) that no other "
-                "printed derivative shows; with the exact S = 0.416 it gives -0.832, so it also rests on "
-                "the rounded area");
-    audit.tried(key, "-rho U0 S C_Dv / 4 with S = 0.42 (= -D_v / 2U0)", -rUS * r42.C_Dv / 4.0,
-                "a factor 1/(4m) in place of 1/m has no source in the formulas of Section 3.3.1; it "
-                "coincides with -D_v/(2 U0), a quantity the thesis never uses");
+    // One slip on top of the rounded area the same page uses (E-TOWED-S-ROUNDED): the factor
+    // C_Dv dropped. The two-slip readings below also reproduce the print: not unique.
+    audit.explain(key, "E-TOWED-XU-CD-DROPPED", "-rho U0 S / m with S = 0.42: the factor C_Dv dropped", -rUS / m);
+    audit.tried(key, "-rho U0 S C_D0 with S = 0.42, not divided by m (two slips)", -rUS * in.flight.C_D0);
+    audit.tried(key, "-rho U0 S C_Dv / 4 with S = 0.42 (= -D_v / 2U0; a factor 1/4 for 1/m)", -rUS * r42.C_Dv / 4.0);
     audit.tried(key, "-rho U0 S C_Dv / m with S = 0.42", -rUS * r42.C_Dv / m);
     audit.tried(key, "-rho U0 S C_Dv, not divided by m", -rUS * r42.C_Dv);
     audit.tried(key, "-rho U0 S C_D0 / m", -rUS * in.flight.C_D0 / m);
@@ -217,9 +215,12 @@ int main(int argc, char** argv) {
         {"S5.2.1/Me_B", [&](const Derived& d) { return q(d) * d.S * d.l * rF(d) * sF(d) * d.cs / d.B; }}};
     for (const auto& [key, formula] : formulas) {
       const bool coarse_print = key == "S5.2.1/Md_B" || key == "S5.2.1/MAd_B";
+      const bool xu = key == "S5.2.1/Xu_m";
       audit.search(
           key, inputs, [&](const std::vector<double>& x) { return formula(derive(x)); },
           [&](const walters::audit::SearchHit& h, const walters::audit::SearchResult& r) {
+            if (xu && h.label.find("C_Dv dropped") != std::string::npos && h.label.find("S rounded") != std::string::npos)
+              return std::string("the accepted explanation (E-TOWED-XU-CD-DROPPED), found again by the search");
             return (coarse_print ? std::string("the print '3100' is known to +-50 only, and the readings that "
                                                "match it leave the three-figure siblings unexplained; ")
                                  : std::string()) +

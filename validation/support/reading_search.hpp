@@ -8,6 +8,7 @@
 //   - an input rounded, or truncated, to the precision at which the thesis prints it;
 //   - an input or the result multiplied or divided by 2, pi, g (9.80665 m/s^2 or 32.174 ft/s^2)
 //     or a unit factor (ft-m 0.3048, lbf-N 4.448222, slug-kg 14.593903); halving is division by 2;
+//   - an input dropped from the formula (replaced by 1: a dropped factor);
 //   - an input or the result with its sign flipped;
 //   - an angle (input flagged `angle`, or the result) read in degrees for radians or back;
 //   - the printed digits transposed (two adjacent digits exchanged) or the decimal point shifted
@@ -125,6 +126,7 @@ inline std::vector<InputMove> input_moves(const std::vector<SearchInput>& inputs
       add(trunc_to(in.value, *in.decimals), "truncated to the printed precision");
     }
     for (const auto& f : factors()) add(in.value * f.value, f.label);
+    add(1.0, "dropped (a factor of 1)");
     if (in.angle) {
       add(in.value * 180.0 / std::numbers::pi, "read in degrees (x 180/pi)");
       add(in.value * std::numbers::pi / 180.0, "read as degrees (x pi/180)");
