@@ -29,17 +29,36 @@ struct Candidate {
   std::string erratum; // empty: a reading tried that is not adopted as an explanation
 };
 
+std::string fmt(double v) { return walters::audit::format_number(v, 4); }
+
 void examine(walters::audit::Session& audit, const std::string& key, double computed,
              const std::string& function, const std::string& note,
              const std::vector<Candidate>& candidates) {
-  audit.compare(key, computed, function, note);
+  auto& record = audit.compare(key, computed, function, note);
+  const double printed = walters::audit::printed_value(*record.row.printed);
+  // A later candidate that reproduces the print as well is the same explanation again (the same
+  // erratum, or the same value because printed and recomputed Table 5.1 entries coincide for
+  // this surface): recorded with that reason, so that the row lists one explanation.
+  const Candidate* first = nullptr; // the explanation: the first matching erratum candidate, else the first match
+  auto matches = [&](const Candidate& c) { return std::abs(c.value - printed) <= record.tolerance.value_or(0.0); };
+  for (const auto& c : candidates)
+    if (matches(c) && !c.erratum.empty()) { first = &c; break; }
+  if (!first)
+    for (const auto& c : candidates)
+      if (matches(c)) { first = &c; break; }
   for (const auto& c : candidates) {
+    if (first && &c != first && matches(c)) {
+      audit.tried(key, c.label, c.value,
+                  "the same explanation as '" + first->label + "'" +
+                      (c.erratum == first->erratum && !c.erratum.empty() ? " (" + c.erratum + "), differing only by its rounding"
+                                                                         : ": the two readings coincide for this surface (" +
+                                                                               fmt(c.value) + " against " + fmt(first->value) + ")"));
+      continue;
+    }
     if (c.erratum.empty()) audit.tried(key, c.label, c.value);
     else audit.explain(key, c.erratum, c.label, c.value);
   }
 }
-
-std::string fmt(double v) { return walters::audit::format_number(v, 4); }
 
 } // namespace
 

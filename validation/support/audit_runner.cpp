@@ -290,7 +290,7 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     std::string direct, down;
     for (const auto& k : rows_of[id]) direct += (direct.empty() ? "" : ", ") + ("`" + k + "`");
     for (const auto& k : prop) down += (down.empty() ? "" : ", ") + ("`" + k + "`");
-    md << "| " << id << " | " << m.kind << " | " << (direct.empty() ? "— (equation only)" : direct) << " | "
+    md << "| " << id << " | " << m.kind << " | " << (direct.empty() ? "— (no row cites it)" : direct) << " | "
        << (down.empty() ? "—" : down) << " | "
        << (conclusion ? "**yes**" : via_children ? "**yes** (through an inheriting erratum)" : "no") << " | "
        << cell(json(m.smallest)) << " |\n";
