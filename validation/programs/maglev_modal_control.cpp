@@ -303,7 +303,7 @@ int main(int argc, char** argv) {
       audit.claim("S3.3.2/lateral/decoupled", cross <= 1e-9 * own, cross / own, "walters::maglev::rigid_body_rates",
                   "largest cross derivative between the lateral (y, phi, psi, v, p, r) and longitudinal (z, theta, u, w, q) "
                   "sets at trim over the largest lateral-lateral derivative (threshold 1e-9); the hand linearisation "
-                  "of the lateral set is checked in tests/maglev/test_lateral_equations.cpp");
+                  "of the lateral set is checked in derivations/checks/check_maglev_lateral.cpp");
     }
   }
 

@@ -1,4 +1,5 @@
-// The lateral equations of the Magneplane, Eqs. (3.79)-(3.81) with (3.83), (3.85), (3.87):
+// Numerical checks of the lateral set of derivations/maglev_flexible_mode.md ("Lateral set"):
+// the Magneplane's Eqs. (3.79)-(3.81) with (3.83), (3.85), (3.87):
 // the numerical Jacobian of rigid_body_rates() about trim against a hand linearisation, and the
 // decoupling of the lateral from the longitudinal set at zero roll, yaw and side motion.
 //
@@ -13,10 +14,9 @@
 //   dY/dpsi = dN/dy = 0 (fore and aft levers cancel)
 // and v-dot = u0 r + Y/m, r-dot = N/C, p-dot = L/A; the control derivatives are
 // (1/2) rho u0^2 S_w C_La times 1, l_w, l_wr for alpha_y, alpha_ya, alpha_ro.
-#define BOOST_TEST_MODULE maglev_lateral_equations
+#define BOOST_TEST_MODULE derivation_maglev_lateral
 #include <boost/test/unit_test.hpp>
 
-#include "maglev_test_parameters.hpp"
 #include "walters/maglev/flexible_mode.hpp"
 #include "walters/maglev/rigid_body_equations.hpp"
 
@@ -24,11 +24,48 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 namespace mg = walters::maglev;
 namespace tt = boost::test_tools;
 
 namespace {
+
+// A round-number parameter set (the identities hold for any parameters). Units ft, slug, s, lbf.
+mg::MaglevParameters maglev_test_parameters() {
+  mg::MaglevParameters p;
+  p.mass = 2000;
+  p.pitch_inertia = 2.0e6;
+  p.roll_inertia = 5.0e4;
+  p.yaw_inertia = 2.0e6;
+  p.gravity = 32.0;
+  p.density = 0.0024;
+  p.speed = 500;
+  p.wing_area = 20;
+  p.wing_arm = 160;
+  p.roll_arm = 3;
+  p.lift_slope = 4;
+  p.body_side_area = 1000;
+  p.body_lift_slope = 0.5;
+  p.body_arm = 2;
+  p.drag_area = 15;
+  p.magnetic_drag_ratio = 0.02;
+  p.reference_speed = 500;
+  p.nominal_gap = 0.5;
+  p.levitation_exponent = 1.5;
+  p.coil_cant = std::numbers::pi / 6.0;
+  p.coil_arm = 40;
+  p.propulsion_gap = 0.5;
+  p.propulsion_exponent = 1.0;
+  p.propulsion_arm = 35;
+  p.magnetic_height = 5;
+  p.cg_depth = 1;
+  p.aero_depth = 0.5;
+  p.lateral_stiffness = 1.0e5;
+  p.bending_frequency = 2.0 * std::numbers::pi * 1.5;
+  p.aft_weight_arm = 40;
+  return p;
+}
 
 using Field = double mg::MaglevState::*;
 // State order: longitudinal x, z, theta, u, w, q; lateral y, phi, psi, v, p, r.
