@@ -14,7 +14,6 @@
 //   dY/dpsi = dN/dy = 0 (fore and aft levers cancel)
 // and v-dot = u0 r + Y/m, r-dot = N/C, p-dot = L/A; the control derivatives are
 // (1/2) rho u0^2 S_w C_La times 1, l_w, l_wr for alpha_y, alpha_ya, alpha_ro.
-#define BOOST_TEST_MODULE derivation_maglev_lateral
 #include <boost/test/unit_test.hpp>
 
 #include "walters/maglev/flexible_mode.hpp"
@@ -25,6 +24,8 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+
+BOOST_AUTO_TEST_SUITE(check_maglev_lateral)
 
 namespace mg = walters::maglev;
 namespace tt = boost::test_tools;
@@ -175,3 +176,5 @@ BOOST_AUTO_TEST_CASE(bending_does_not_enter_the_lateral_set) {
   BOOST_TEST(own > 1.0);
   BOOST_TEST(cross < 1e-7 * own);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,7 +1,6 @@
 // The systematic reading search of the audit (validation/support/reading_search.hpp): each
 // slip of the catalogue is found when it is the cause, and the number of readings tried is the
 // count the catalogue implies.
-#define BOOST_TEST_MODULE audit_reading_search
 #include <boost/test/unit_test.hpp>
 
 #include "reading_search.hpp"
@@ -12,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(test_reading_search)
 
 using walters::audit::search_readings;
 using walters::audit::SearchHit;
@@ -112,3 +113,5 @@ BOOST_AUTO_TEST_CASE(nothing_within_tolerance_gives_no_hits_and_bad_arguments_th
   BOOST_CHECK_THROW(search_readings("1", 0.5, {}, [](const std::vector<double>&) { return 1.0; }),
                     std::invalid_argument);
 }
+
+BOOST_AUTO_TEST_SUITE_END()
