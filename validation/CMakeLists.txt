@@ -7,6 +7,7 @@
 set(WALTERS_LEDGER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/ledger")
 set(WALTERS_ERRATA_MD "${PROJECT_SOURCE_DIR}/docs/errata.md")
 set(WALTERS_ITEMS_TSV "${PROJECT_SOURCE_DIR}/docs/coverage/thesis_items.tsv")
+set(WALTERS_ERRATA_TSV "${CMAKE_CURRENT_SOURCE_DIR}/errata.tsv")
 
 add_library(walters_audit_support STATIC support/audit.cpp)
 target_include_directories(walters_audit_support PUBLIC support)
@@ -15,6 +16,7 @@ target_compile_definitions(walters_audit_support PUBLIC
   WALTERS_LEDGER_DIR="${WALTERS_LEDGER_DIR}"
   WALTERS_ERRATA_MD="${WALTERS_ERRATA_MD}"
   WALTERS_ITEMS_TSV="${WALTERS_ITEMS_TSV}"
+  WALTERS_ERRATA_TSV="${WALTERS_ERRATA_TSV}"
   WALTERS_DEFAULT_AUDIT_DIR="${WALTERS_AUDIT_DIR}"
   WALTERS_VALIDATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 walters_set_warnings(walters_audit_support)
@@ -68,3 +70,16 @@ add_custom_target(coverage
   COMMAND walters_coverage --out "${WALTERS_AUDIT_DIR}"
   COMMENT "Thesis coverage" VERBATIM USES_TERMINAL)
 add_dependencies(coverage walters_coverage audit)
+
+# The runner's verdict rules can fail: one case per rule (validation/rules/README.md).
+foreach(case_expect IN ITEMS ok:pass r4-marked:pass r1:R1 r2:R2 r3:R3 r4:R4 r5:R5)
+  string(REPLACE ":" ";" pair "${case_expect}")
+  list(GET pair 0 case)
+  list(GET pair 1 expect)
+  add_test(NAME validation.rules.${case}
+           COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:walters_audit_runner>
+                   -DCASE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/rules/${case} -DCOMMON=${CMAKE_CURRENT_SOURCE_DIR}/rules/common
+                   -DWORK=${PROJECT_BINARY_DIR}/rules-test/${case} -DEXPECT=${expect}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/rules/run_case.cmake)
+  set_tests_properties(validation.rules.${case} PROPERTIES LABELS validation)
+endforeach()

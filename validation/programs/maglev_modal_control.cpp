@@ -221,6 +221,13 @@ int main(int argc, char** argv) {
                 mg::solve_pitch_bending(b, ba, 0, k, 0, 1.0).delta_ddot * b,
                 f, "with (3.90) as printed, M_S = k delta gives B delta'' = +4/3 k delta: the spring would be destabilising; "
                    "with theta'' - delta'' it gives -4 k delta (restoring)");
+    // Impact (issue 13): the thesis's results use the printed (3.91), which is right for the
+    // corrected (3.90), so no printed result moves; the as-printed (3.90) only flips the spring.
+    audit.impact({"E-MAGLEV-390-SIGN", "Eq3.90/spring-restoring-as-printed", "B delta'' per unit delta from M_S = k delta",
+                  mg::solve_pitch_bending(b, ba, 0, k, 0, 1.0).delta_ddot * b,
+                  mg::separate_printed(b, 0.0, k).delta_ddot * b, false,
+                  "as printed (3.90): destabilising spring; corrected (= the printed (3.91) the thesis integrates): "
+                  "restoring. The Section 5.1.3 results rest on (3.91), so they are not affected"});
     // B_A = B / 2 for two equal uniform halves of a slender body of length L (about the joint).
     const double len = 110.0, mass = p.mass;
     const double b_full = mass * len * len / 12.0;
@@ -237,6 +244,10 @@ int main(int argc, char** argv) {
                 "printed M_A_aft = (1/2)[(1/2) rho S_w C_La {...}] is a force (lbf), not a moment; the project multiplies by l_w like M_A and M_C");
     mg::MaglevState x;
     const double no_t = mg::rigid_body_rates(p, x, {}, {}, false).u;
+    audit.impact({"E-MAGLEV-TERMS", "Eq3.76/X-trim-without-T", "u-dot at trim (ft/s^2)", no_t,
+                  mg::rigid_body_rates(p, x, {}, {}, true).u, false,
+                  "without T the vehicle decelerates; with T_0 = (D_A + D_M)/n_P it trims. The thesis's maglev "
+                  "parameters are not stated, so its figures cannot be recomputed with the printed equations"});
     audit.claim("Eq3.76/X-trim-without-T", std::abs(no_t) < 1e-9, no_t, "walters::maglev::rigid_body_rates",
                 "Eq. (3.76) as printed omits the thrust T defined under it: at trim u-dot = -(D_A + D_M)/m = " + fmt(no_t) +
                     " ft/s^2; the project adds +T");
@@ -258,6 +269,42 @@ int main(int argc, char** argv) {
                 "walters::maglev::aft_magnetic_moment",
                 "printed sum n = n_L/2..n_L with share mg/((n_L/2) cos theta_c) gives dM_M_aft/d delta = " + fmt(s_pr) +
                     " lbf ft/rad, twice the aft coils' own " + fmt(s_ok) + " (ratio shown); equal at the nominal gap only");
+    // Lateral set (3.79)-(3.81), (3.83), (3.85), (3.87) (issue 13): unaffected by bending, and
+    // decoupled from the longitudinal set at zero roll, yaw and side motion (central differences).
+    {
+      using Field = double mg::MaglevState::*;
+      const Field lat[] = {&mg::MaglevState::y, &mg::MaglevState::phi, &mg::MaglevState::psi,
+                           &mg::MaglevState::v, &mg::MaglevState::p,   &mg::MaglevState::r};
+      const Field lon[] = {&mg::MaglevState::z, &mg::MaglevState::theta, &mg::MaglevState::u,
+                           &mg::MaglevState::w, &mg::MaglevState::q};
+      auto d = [&](bool flexible, Field out, Field in) {
+        const double step = 1e-6;
+        mg::MaglevState a, bb;
+        a.*in += step;
+        bb.*in -= step;
+        auto f = [&](const mg::MaglevState& x) {
+          return flexible ? mg::flexible_rates(pp, x, {}, {}) : mg::rigid_body_rates(pp, x, {}, {});
+        };
+        return (f(a).*out - f(bb).*out) / (2 * step);
+      };
+      double own = 0.0, bend = 0.0, cross = 0.0;
+      for (Field o : lat)
+        for (Field i : lat) own = std::max(own, std::abs(d(false, o, i)));
+      for (Field o : lat)
+        for (Field i : {&mg::MaglevState::delta, &mg::MaglevState::nu}) bend = std::max(bend, std::abs(d(true, o, i)));
+      for (Field o : lat)
+        for (Field i : lon) cross = std::max(cross, std::abs(d(false, o, i)));
+      for (Field o : lon)
+        for (Field i : lat) cross = std::max(cross, std::abs(d(false, o, i)));
+      audit.claim("S3.3.2/lateral/unaffected-by-bending", bend <= 1e-9 * own, bend / own, "walters::maglev::flexible_rates",
+                  "largest |d(lateral rate)/d(delta, nu)| of the 7-DOF model at trim over the largest lateral-lateral "
+                  "derivative " + fmt(own) + " (threshold 1e-9): the rear-coil gap changes of a cant pair are equal, "
+                  "so their side forces and yaw moments cancel");
+      audit.claim("S3.3.2/lateral/decoupled", cross <= 1e-9 * own, cross / own, "walters::maglev::rigid_body_rates",
+                  "largest cross derivative between the lateral (y, phi, psi, v, p, r) and longitudinal (z, theta, u, w, q) "
+                  "sets at trim over the largest lateral-lateral derivative (threshold 1e-9); the hand linearisation "
+                  "of the lateral set is checked in derivations/checks/check_maglev_lateral.cpp");
+    }
   }
 
   // ------------------------------------------------------------------ designs and Bode plots

@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
       return s * pi / 2 / m / 3;
     }());
 
+    audit.search(k, {{"lambda", lam, 2}}, [](const std::vector<double>& x) { return aero::taper_integral(1, x[0]); });
+
     const std::string ky = "S3.2.1/lambda0.77/y0s";
     audit.compare(ky, 2.0 / pi * (1.0 + lam) * i1, "walters::aero::trapezoidal_wing_lift_location_as_printed",
                   "Eq. (3.15) first term only: (2/pi)(1 + lambda) I_1 at lambda = .77");
@@ -148,6 +150,9 @@ int main(int argc, char** argv) {
     const std::string kk2 = "S3.2.1/flap/trap/k2";
     audit.compare(kk2, k2_thesis, "walters::aero::flap_taper_parameter", "k2 = lambda - 1 = 8.5/10.2 - 1, the thesis's definition");
     audit.explain(kk2, "E-WINGS-FLAP-EXAMPLE", "decimal point shifted: 10 (lambda - 1)", 10.0 * k2_thesis);
+    // Other forms equal to -5/3 at lambda = 5/6 (issue 13): the explanation is not unique.
+    audit.tried(kk2, "-2 lambda (equal to 10 (lambda - 1) because lambda = 5/6)", -2.0 * lam);
+    audit.tried(kk2, "printed k1 - 2 = 1/3 - 2", 1.0 / 3.0 - 2.0);
     audit.tried(kk2, "1 - 1/lambda", 1.0 - 1.0 / lam);
     audit.tried(kk2, "(c_t - c_r)/c_f", (ct - cr) / cf);
 
@@ -173,6 +178,34 @@ int main(int argc, char** argv) {
     audit.tried("S3.2.1/flap/trap/I2", "printed closed form at k1 = 2/10.2, k2 = lambda - 1",
                 aero::flap_integrals_as_printed(k1, k2_thesis).i2);
 
+    // Systematic search of I_1, I_2 (issue 13): k1 = c_f/c_r, k2 = 1 - c_t/c_r (derived; a
+    // reading of k1 or k2 is used as given; the thesis prints them to three decimals).
+    {
+      const std::vector<double> base{cf, cr, ct, k1, k2_correct};
+      const std::vector<walters::audit::SearchInput> inputs{
+          {"c_f", cf, 0}, {"c_r", cr, 1}, {"c_t", ct, 1}, {"k1", k1, 3}, {"k2", k2_correct, 3}};
+      for (int which : {1, 2})
+        audit.search(which == 1 ? "S3.2.1/flap/trap/I1" : "S3.2.1/flap/trap/I2", inputs,
+                     [base, which](const std::vector<double>& x) {
+                       const double a = x[3] != base[3] ? x[3] : x[0] / x[1];
+                       const double b = x[4] != base[4] ? x[4] : 1.0 - x[2] / x[1];
+                       const auto r = aero::flap_integrals(a, b);
+                       return which == 1 ? r.i1 : r.i2;
+                     });
+      // k2 (an erratum row): is the shifted decimal point the only reading of -1.667?
+      audit.search(
+          kk2, {{"c_r", cr, 1}, {"c_t", ct, 1}, {"c_f", cf, 0}, {"lambda", lam, 3}},
+          [base_lam = lam](const std::vector<double>& x) {
+            const double l = x[3] != base_lam ? x[3] : x[1] / x[0];
+            return l - 1.0;
+          },
+          [](const walters::audit::SearchHit& h, const walters::audit::SearchResult& r) {
+            return h.slips == 1 && h.label.find("decimal point shifted 1") != std::string::npos
+                       ? std::string("the accepted explanation itself (10 (lambda - 1)), found again by the search")
+                       : walters::audit::chance_statement(h, r);
+          });
+    }
+
     const std::string kt = "S3.2.1/flap/trap/tau";
     audit.compare(kt, aero::strip_flap_effectiveness(cf, cr, lam), "walters::aero::strip_flap_effectiveness",
                   "Eq. (3.36) by quadrature of tau(lambda_f(eta)) with the corrected chord law; tau <= 1 always");
@@ -180,6 +213,10 @@ int main(int argc, char** argv) {
                   2.0 / pi * (walters::audit::printed_value(*audit.row("S3.2.1/flap/trap/I1").printed) +
                               walters::audit::printed_value(*audit.row("S3.2.1/flap/trap/I2").printed)));
     audit.tried(kt, "as-printed chord law", aero::strip_flap_effectiveness(cf, cr, lam, aero::ChordLaw::as_printed));
+    audit.impact({"E-WINGS-FLAP-CHORD", kt, "flap effectiveness tau of the example wing",
+                  aero::strip_flap_effectiveness(cf, cr, lam, aero::ChordLaw::as_printed),
+                  aero::strip_flap_effectiveness(cf, cr, lam), false,
+                  "printed chord law against the trapezoid; tau is not used later in the thesis"});
     audit.tried(kt, "quadrature at the printed k1 = 1/3, k2 = -1.667", aero::flap_effectiveness_from_integrals(quad_printed_inputs));
   }
 

@@ -29,17 +29,36 @@ struct Candidate {
   std::string erratum; // empty: a reading tried that is not adopted as an explanation
 };
 
+std::string fmt(double v) { return walters::audit::format_number(v, 4); }
+
 void examine(walters::audit::Session& audit, const std::string& key, double computed,
              const std::string& function, const std::string& note,
              const std::vector<Candidate>& candidates) {
-  audit.compare(key, computed, function, note);
+  auto& record = audit.compare(key, computed, function, note);
+  const double printed = walters::audit::printed_value(*record.row.printed);
+  // A later candidate that reproduces the print as well is the same explanation again (the same
+  // erratum, or the same value because printed and recomputed Table 5.1 entries coincide for
+  // this surface): recorded with that reason, so that the row lists one explanation.
+  const Candidate* first = nullptr; // the explanation: the first matching erratum candidate, else the first match
+  auto matches = [&](const Candidate& c) { return std::abs(c.value - printed) <= record.tolerance.value_or(0.0); };
+  for (const auto& c : candidates)
+    if (matches(c) && !c.erratum.empty()) { first = &c; break; }
+  if (!first)
+    for (const auto& c : candidates)
+      if (matches(c)) { first = &c; break; }
   for (const auto& c : candidates) {
+    if (first && &c != first && matches(c)) {
+      audit.tried(key, c.label, c.value,
+                  "the same explanation as '" + first->label + "'" +
+                      (c.erratum == first->erratum && !c.erratum.empty() ? " (" + c.erratum + "), differing only by its rounding"
+                                                                         : ": the two readings coincide for this surface (" +
+                                                                               fmt(c.value) + " against " + fmt(first->value) + ")"));
+      continue;
+    }
     if (c.erratum.empty()) audit.tried(key, c.label, c.value);
     else audit.explain(key, c.erratum, c.label, c.value);
   }
 }
-
-std::string fmt(double v) { return walters::audit::format_number(v, 4); }
 
 } // namespace
 
@@ -106,6 +125,24 @@ int main(int argc, char** argv) {
     examine(audit, k + "sim/moment", lumped.moment, f_sim,
             "q S_w C_La alpha (l_w x share of alpha_p or alpha_ya + l_wr x share of alpha_ro)",
             sim_moment_candidates);
+    if (n == 2) {
+      // Systematic search (issue 13): moment = F_p l_w + F_r l_wr with the pitch-share force
+      // F_p = k/4 (printed 106.4 lb) and the roll-share force F_r = k/2 (printed 212 lb),
+      // k = q S_w C_La alpha; a reading of F_p or F_r is used as given.
+      const double kq = 0.5 * sim.density * sim.speed * sim.speed * sim.area * sim.lift_slope * alpha;
+      const std::vector<double> base{sim.density, sim.speed, sim.area, sim.lift_slope, alpha,
+                                     sim.lever,   sim.roll_lever, kq / 4.0, kq / 2.0};
+      audit.search(k + "sim/moment",
+                   {{"rho", sim.density, 4}, {"u0", sim.speed, 1}, {"S_w", sim.area, 2}, {"C_La", sim.lift_slope, 0},
+                    {"alpha", alpha, 3, true}, {"l_w", sim.lever, 2}, {"l_wr", sim.roll_lever, 2},
+                    {"F_p = k/4", kq / 4.0, 1}, {"F_r = k/2", kq / 2.0, 0}},
+                   [base](const std::vector<double>& x) {
+                     const double kk = 0.5 * x[0] * x[1] * x[1] * x[2] * x[3] * x[4];
+                     const double fp = x[7] != base[7] ? x[7] : kk / 4.0;
+                     const double fr = x[8] != base[8] ? x[8] : kk / 2.0;
+                     return fp * x[5] + fr * x[6];
+                   });
+    }
 
     // Individual surfaces. Primary: corrected Table 5.1, l2 in feet.
     auto real = [&](double area, double slope, double roll_lever) {
@@ -165,6 +202,39 @@ int main(int argc, char** argv) {
       worst_force = std::max(worst_force, std::abs(lumped.force) / std::abs(real.force));
       const double ratio = std::abs(lumped.moment) / std::abs(real.moment);
       if (ratio > worst_moment) { worst_moment = ratio; worst_moment_surface = n; }
+    }
+    // Impact (issue 13): the same two claims with Table 5.1 as printed (exchanged slopes,
+    // E-T5.1-CLA-SWAP; the FVS area from the rounded AR, E-T5.1-FVS-AREA).
+    double worst_force_p = 0.0, worst_moment_p = 0.0;
+    for (int n : {1, 2, 3, 4, 6}) {
+      const auto& s = surface.at(n);
+      const int roll_sign = n == 2 ? 1 : n == 3 ? -1 : 0;
+      const auto lumped = walters::maglev::lumped_surface_contribution(sim, n, alpha);
+      const auto real = walters::maglev::surface_contribution(sim.density, sim.speed, printed_area.at(n),
+                                                              printed_slope.at(n), l1, y0_over_s * s.span,
+                                                              roll_sign, alpha);
+      worst_force_p = std::max(worst_force_p, std::abs(lumped.force) / std::abs(real.force));
+      worst_moment_p = std::max(worst_moment_p, std::abs(lumped.moment) / std::abs(real.moment));
+    }
+    audit.impact({"E-T5.1-CLA-SWAP", "T5.2/claim/forces-conservative", "largest |simulation force| / |surface force|",
+                  worst_force_p, worst_force, (worst_force_p <= 1.0) != (worst_force <= 1.0),
+                  "as printed: Table 5.1 slopes and areas as printed; corrected: recomputed Table 5.1"});
+    audit.impact({"E-T5.1-CLA-SWAP", "T5.2/claim/moments-conservative", "largest |simulation moment| / |surface moment|",
+                  worst_moment_p, worst_moment, (worst_moment_p <= 1.0) != (worst_moment <= 1.0),
+                  "as printed: Table 5.1 slopes and areas as printed; corrected: recomputed Table 5.1"});
+    {
+      const auto& s4 = surface.at(4);
+      const auto f = [&](double slope) {
+        return walters::maglev::surface_contribution(sim.density, sim.speed, s4.area, slope, l1, 0.0, 0, alpha).force;
+      };
+      audit.impact({"E-T5.1-CLA-SWAP", "T5.2/a4/thesis/force", "APVS force at 1 deg (lb)", f(printed_slope.at(4)),
+                    f(s4.lift_slope), false, "printed slope 1.48 against the corrected 2.649: the force is 1.79 times larger"});
+      const auto& s1 = surface.at(1);
+      const auto g = [&](double area) {
+        return walters::maglev::surface_contribution(sim.density, sim.speed, area, s1.lift_slope, l1, 0.0, 0, alpha).force;
+      };
+      audit.impact({"E-T5.1-FVS-AREA", "T5.2/a1/thesis/force", "FVS force at 1 deg (lb)", g(printed_area.at(1)),
+                    g(s1.area), false, "printed area 88.9 against 88.825 ft^2"});
     }
     audit.claim("T5.2/claim/forces-conservative", worst_force <= 1.0, worst_force,
                 "walters::maglev::lumped_surface_contribution",
