@@ -35,8 +35,8 @@ CollocationSolution solve_collocation(const Eigen::MatrixXd& matrix, const Eigen
                            "harmonics, got " +
                                std::to_string(matrix.rows()) + " x " + std::to_string(matrix.cols()) +
                                " with " + std::to_string(rhs.size()) + " right-hand side entries");
-  if (!matrix.allFinite() || !rhs.allFinite())
-    throw domain_error(eq, "collocation matrix and right-hand side must be finite, got a non-finite entry");
+  walters::detail::finite_entries(eq, "collocation matrix", matrix);
+  walters::detail::finite_entries(eq, "right-hand side rhs", rhs);
   CollocationSolution out;
   out.harmonics = std::move(harmonics);
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(matrix);
@@ -67,7 +67,7 @@ double spanwise_lift_location(const CollocationSolution& solution, SeriesTerms t
   double sum = 0.0;
   for (Eigen::Index k = 0; k < count; ++k)
     sum += solution.coefficients[k] * lift_moment_integral(solution.harmonics[static_cast<std::size_t>(k)]);
-  return 4.0 / (std::numbers::pi * a1) * sum;
+  return walters::detail::finite_result(eq, "lift location y0/s", 4.0 / (std::numbers::pi * a1) * sum);
 }
 
 } // namespace walters::aero

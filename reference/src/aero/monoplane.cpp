@@ -34,7 +34,7 @@ double trapezoid_chord(double phi, double root_chord, double taper) {
   check_phi(eq, phi);
   check::positive(eq, "root chord c_r", root_chord);
   check_taper(eq, taper);
-  return root_chord * (1.0 + (taper - 1.0) * std::cos(phi));
+  return walters::detail::finite_result(eq, "result of trapezoid_chord", root_chord * (1.0 + (taper - 1.0) * std::cos(phi)));
 }
 
 double trapezoid_semi_span(double root_chord, double aspect_ratio, double taper) {
@@ -42,7 +42,7 @@ double trapezoid_semi_span(double root_chord, double aspect_ratio, double taper)
   check::positive(eq, "root chord c_r", root_chord);
   check::positive(eq, "aspect ratio AR", aspect_ratio);
   check_taper(eq, taper);
-  return root_chord * aspect_ratio * (1.0 + taper) / 4.0;
+  return walters::detail::finite_result(eq, "result of trapezoid_semi_span", root_chord * aspect_ratio * (1.0 + taper) / 4.0);
 }
 
 double monoplane_mu(double phi, double aspect_ratio, double taper, double m0) {
@@ -51,7 +51,7 @@ double monoplane_mu(double phi, double aspect_ratio, double taper, double m0) {
   check::positive(eq, "aspect ratio AR", aspect_ratio);
   check_taper(eq, taper);
   check::positive(eq, "two-dimensional slope m0", m0);
-  return m0 / (2.0 * (1.0 + taper) * aspect_ratio) * (1.0 + (taper - 1.0) * std::cos(phi));
+  return walters::detail::finite_result(eq, "result of monoplane_mu", m0 / (2.0 * (1.0 + taper) * aspect_ratio) * (1.0 + (taper - 1.0) * std::cos(phi)));
 }
 
 Eigen::MatrixXd monoplane_matrix(double aspect_ratio, double taper, int stations, double m0) {
@@ -94,9 +94,9 @@ CollocationSolution trapezoidal_wing_coefficients(double aspect_ratio, double ta
 double trapezoidal_wing_lift_coefficient(double aspect_ratio, const CollocationSolution& solution) {
   constexpr const char* eq = "Eq. (3.14)";
   check::positive(eq, "aspect ratio AR", aspect_ratio);
-  if (solution.coefficients.size() < 1)
-    throw domain_error(eq, "solution must hold at least A_1, got 0 coefficients");
-  return std::numbers::pi * aspect_ratio * solution.coefficients[0];
+  detail::check_solution(eq, solution);
+  return walters::detail::finite_result(eq, "lift coefficient C_L",
+                                        std::numbers::pi * aspect_ratio * solution.coefficients[0]);
 }
 
 double trapezoidal_section_lift_coefficient(double phi, double aspect_ratio, double taper,
@@ -105,10 +105,13 @@ double trapezoidal_section_lift_coefficient(double phi, double aspect_ratio, dou
   check_phi(eq, phi);
   check::positive(eq, "aspect ratio AR", aspect_ratio);
   check_taper(eq, taper);
+  detail::check_solution(eq, solution);
   double sum = 0.0;
   for (Eigen::Index k = 0; k < solution.coefficients.size(); ++k)
     sum += solution.coefficients[k] * std::sin(solution.harmonics[static_cast<std::size_t>(k)] * phi);
-  return 2.0 * aspect_ratio * (1.0 + taper) / (1.0 + (taper - 1.0) * std::cos(phi)) * sum;
+  return walters::detail::finite_result(
+      eq, "section lift coefficient C_l",
+      2.0 * aspect_ratio * (1.0 + taper) / (1.0 + (taper - 1.0) * std::cos(phi)) * sum);
 }
 
 double taper_integral(int n, double taper) {
@@ -131,7 +134,8 @@ double trapezoidal_wing_lift_location_as_printed(double taper, const Collocation
   double sum = 0.0;
   for (Eigen::Index k = 0; k < count; ++k)
     sum += solution.coefficients[k] / a1 * taper_integral(solution.harmonics[static_cast<std::size_t>(k)], taper);
-  return 2.0 / std::numbers::pi * (1.0 + taper) * sum;
+  return walters::detail::finite_result(eq, "lift location y0/s",
+                                        2.0 / std::numbers::pi * (1.0 + taper) * sum);
 }
 
 } // namespace walters::aero

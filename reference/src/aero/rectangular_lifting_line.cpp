@@ -1,5 +1,6 @@
 #include "walters/aero/rectangular_lifting_line.hpp"
 
+#include "collocation_checks.hpp"
 #include "walters/error.hpp"
 
 #include <cmath>
@@ -31,20 +32,21 @@ CollocationSolution rectangular_wing_coefficients(double aspect_ratio, double al
 }
 
 double rectangular_wing_lift_coefficient(const CollocationSolution& solution) {
-  if (solution.coefficients.size() < 1)
-    throw domain_error("Eq. (3.6)", "solution must hold at least A_1, got 0 coefficients");
-  return std::numbers::pi * std::numbers::pi / 2.0 * solution.coefficients[0];
+  detail::check_solution("Eq. (3.6)", solution);
+  return walters::detail::finite_result(
+      "Eq. (3.6)", "lift coefficient C_L", std::numbers::pi * std::numbers::pi / 2.0 * solution.coefficients[0]);
 }
 
 double quarter_chord(double chord) {
   check::positive("Eq. (3.8)", "chord c", chord);
-  return chord / 4.0;
+  return walters::detail::finite_result("Eq. (3.8)", "result of quarter_chord", chord / 4.0);
 }
 
 double rectangular_wing_lift_location(double semi_span, const CollocationSolution& solution,
                                       SeriesTerms terms) {
   check::positive("Eq. (3.9)", "semi-span s", semi_span);
-  return semi_span * spanwise_lift_location(solution, terms);
+  return walters::detail::finite_result("Eq. (3.9)", "lift location y0",
+                                        semi_span * spanwise_lift_location(solution, terms));
 }
 
 } // namespace walters::aero

@@ -1,5 +1,6 @@
 #include "walters/annular/principal_value.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -18,7 +19,7 @@ double checked(const std::function<double(double)>& f, double x) {
   if (!std::isfinite(v))
     throw domain_error("Appendix A", "integrand f must be finite, got f(" + format_value(x) +
                                          ") = " + format_value(v));
-  return v;
+  return walters::detail::finite_result("Appendix A", "result of checked", v);
 }
 } // namespace
 
@@ -61,25 +62,25 @@ double cot_kernel_principal_value_subtracted(const std::function<double(double)>
 double cosine_cot_integral(int n, double phi_rad) {
   check::at_least("Eq. (3.48)", "harmonic n", n, 0);
   check::finite("Eq. (3.48)", "singular point phi", phi_rad);
-  return cot_kernel_principal_value([n](double th) { return std::cos(n * th); }, phi_rad);
+  return walters::detail::finite_result("Eq. (3.48)", "result of cosine_cot_integral", cot_kernel_principal_value([n](double th) { return std::cos(n * th); }, phi_rad));
 }
 
 double cosine_cot_integral_closed_form(int n, double phi_rad) {
   check::at_least("Eq. (3.49)", "harmonic n", n, 0);
   check::finite("Eq. (3.49)", "singular point phi", phi_rad);
-  return -two_pi * std::sin(n * phi_rad);
+  return walters::detail::finite_result("Eq. (3.49)", "result of cosine_cot_integral_closed_form", -two_pi * std::sin(n * phi_rad));
 }
 
 double sine_cot_integral(int m, double phi_rad) {
   check::at_least("Eq. (3.54)", "harmonic m", m, 0);
   check::finite("Eq. (3.54)", "singular point phi", phi_rad);
-  return cot_kernel_principal_value([m](double th) { return std::sin(m * th); }, phi_rad);
+  return walters::detail::finite_result("Eq. (3.54)", "result of sine_cot_integral", cot_kernel_principal_value([m](double th) { return std::sin(m * th); }, phi_rad));
 }
 
 double sine_cot_integral_closed_form(int m, double phi_rad) {
   check::at_least("Eq. (3.54)", "harmonic m", m, 0);
   check::finite("Eq. (3.54)", "singular point phi", phi_rad);
-  return m == 0 ? 0.0 : two_pi * std::cos(m * phi_rad);
+  return walters::detail::finite_result("Eq. (3.54)", "result of sine_cot_integral_closed_form", m == 0 ? 0.0 : two_pi * std::cos(m * phi_rad));
 }
 
 } // namespace walters::annular

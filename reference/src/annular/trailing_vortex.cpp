@@ -1,6 +1,8 @@
 #include "walters/annular/trailing_vortex.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
+#include "wing_checks.hpp"
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>
@@ -12,10 +14,11 @@ namespace walters::annular {
 
 double trailing_vortex_strength(double a0) {
   check::finite("Eq. (3.61)", "circulation amplitude A0", a0);
-  return 2.0 * a0;
+  return walters::detail::finite_result("Eq. (3.61)", "result of trailing_vortex_strength", 2.0 * a0);
 }
 
 double trailing_vortex_strength_by_quadrature(const TwistedWing& wing) {
+  detail::check_wing("Eq. (3.61)", wing);
   auto f = [&](double t) { return circulation_derivative(wing, t); };
   return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
       f, -0.5 * std::numbers::pi, 0.5 * std::numbers::pi, 10, 1e-13);
@@ -29,12 +32,13 @@ double circulation_gradient_y(double a0, double radius, double y) {
   if (!(y < radius))
     throw domain_error(eq, "lateral position y must be < r = " + format_value(radius) + ", got " +
                                format_value(y));
-  return -(y / radius) * a0 / std::sqrt(radius * radius - y * y);
+  return walters::detail::finite_result(eq, "result of circulation_gradient_y", -(y / radius) * a0 / std::sqrt(radius * radius - y * y));
 }
 
 double trailing_vortex_position_ratio() { return 0.25 * std::numbers::pi; }
 
 double trailing_vortex_position_ratio_by_quadrature(const TwistedWing& wing) {
+  detail::check_wing("Eq. (3.62)", wing);
   const double r = wing.radius;
   // Upper half: theta = acos(y/r) in (0, pi/2], d theta/dy = -1/sqrt(r^2 - y^2). Boost's
   // two-argument form passes the distance to the nearer end (b - y on the right half), so
@@ -50,7 +54,7 @@ double trailing_vortex_position_ratio_by_quadrature(const TwistedWing& wing) {
   if (!(std::abs(den) > 0.0))
     throw domain_error("Eq. (3.62)", "net shed circulation of the half ring must be non-zero, got " +
                                          format_value(den));
-  return num / den / r;
+  return walters::detail::finite_result("Eq. (3.62)", "position ratio b_a/r", num / den / r);
 }
 
 } // namespace walters::annular

@@ -2,6 +2,7 @@
 
 #include "walters/annular/principal_value.hpp"
 #include "walters/error.hpp"
+#include "wing_checks.hpp"
 
 #include <Eigen/Dense>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -38,6 +39,7 @@ double basis_derivative(int k, int n_terms, double th) {
 void check_twist_symmetry(const std::function<double(double)>& twist) {
   constexpr const char* eq = "Eq. (3.52)";
   constexpr int stations = 97;
+  if (!twist) throw domain_error(eq, "twist alpha_T must be a callable function, got an empty one");
   double scale = 0.0;
   std::vector<double> v(stations), w(stations), th(stations);
   for (int j = 0; j < stations; ++j) {
@@ -96,7 +98,7 @@ TwistedWing solve_twisted_wing(double speed, double radius, double chord, double
       wing.a[n] = x(n);
       wing.b[n] = x(terms + n);
     }
-    return wing;
+    return detail::check_wing("Eq. (3.57)", wing);
   }
 
   for (int n = 0; n < terms; ++n) {
@@ -107,10 +109,11 @@ TwistedWing solve_twisted_wing(double speed, double radius, double chord, double
     wing.a[n] = g * an / (1.0 + (printed ? 1 : 2 * n + 1) * k);
     wing.b[n] = g * bn / (1.0 + (printed ? 1 : 2 * n) * k);
   }
-  return wing;
+  return detail::check_wing("Eq. (3.57)", wing);
 }
 
 double circulation(const TwistedWing& wing, double theta_rad) {
+  detail::check_wing("Eq. (3.52)", wing);
   check::finite("Eq. (3.52)", "polar angle theta", theta_rad);
   double s = 0.0;
   for (std::size_t n = 0; n < wing.a.size(); ++n)
@@ -119,6 +122,7 @@ double circulation(const TwistedWing& wing, double theta_rad) {
 }
 
 double circulation_derivative(const TwistedWing& wing, double theta_rad) {
+  detail::check_wing("Eq. (3.53)", wing);
   check::finite("Eq. (3.53)", "polar angle theta", theta_rad);
   double s = 0.0;
   for (std::size_t n = 0; n < wing.a.size(); ++n)
@@ -128,6 +132,7 @@ double circulation_derivative(const TwistedWing& wing, double theta_rad) {
 }
 
 double induced_velocity(const TwistedWing& wing, double phi_rad) {
+  detail::check_wing("Eq. (3.54)", wing);
   check::finite("Eq. (3.54)", "station phi", phi_rad);
   double s = 0.0;
   for (std::size_t n = 0; n < wing.a.size(); ++n)
@@ -137,6 +142,7 @@ double induced_velocity(const TwistedWing& wing, double phi_rad) {
 }
 
 double induced_velocity_by_quadrature(const TwistedWing& wing, double phi_rad) {
+  detail::check_wing("Eq. (3.42)", wing);
   check::finite("Eq. (3.42)", "station phi", phi_rad);
   // cot((phi - theta)/2) = -cot((theta - phi)/2).
   return -cot_kernel_principal_value([&](double t) { return circulation_derivative(wing, t); }, phi_rad) /
@@ -144,41 +150,64 @@ double induced_velocity_by_quadrature(const TwistedWing& wing, double phi_rad) {
 }
 
 double lift_coefficient(const TwistedWing& wing) {
-  return pi * wing.a.at(0) / (wing.speed * wing.chord);
+  constexpr const char* eq = "Eq. (3.59)";
+  detail::check_wing(eq, wing);
+  return walters::detail::finite_result(eq, "lift coefficient C_L",
+                                        pi * wing.a[0] / (wing.speed * wing.chord));
 }
 
 double lift_coefficient_by_quadrature(const TwistedWing& wing) {
   // L / (rho) = V r int Gamma sin(theta); S = 2 r c; q S / rho = V^2 r c.
+  constexpr const char* eq = "Eq. (3.59)";
+  detail::check_wing(eq, wing);
   const double l = wing.speed * wing.radius *
                    integrate_period([&](double t) { return circulation(wing, t) * std::sin(t); });
-  return l / (wing.speed * wing.speed * wing.radius * wing.chord);
+  return walters::detail::finite_result(eq, "lift coefficient C_L",
+                                        l / (wing.speed * wing.speed * wing.radius * wing.chord));
 }
 
 double induced_drag_coefficient(const TwistedWing& wing) {
+  constexpr const char* eq = "Eq. (3.60)";
+  detail::check_wing(eq, wing);
   double s = 0.0;
   for (std::size_t n = 0; n < wing.a.size(); ++n)
     s += (2.0 * n + 1) * wing.a[n] * wing.a[n] + 2.0 * n * wing.b[n] * wing.b[n];
-  return pi * s / (4.0 * wing.speed * wing.speed * wing.radius * wing.chord);
+  return walters::detail::finite_result(
+      eq, "induced-drag coefficient C_Di",
+      pi * s / (4.0 * wing.speed * wing.speed * wing.radius * wing.chord));
 }
 
 double induced_drag_coefficient_by_quadrature(const TwistedWing& wing) {
+  constexpr const char* eq = "Eq. (3.60)";
+  detail::check_wing(eq, wing);
   const double d = wing.radius * integrate_period([&](double t) {
                      return induced_velocity(wing, t) * circulation(wing, t);
                    });
-  return d / (wing.speed * wing.speed * wing.radius * wing.chord);
+  return walters::detail::finite_result(eq, "induced-drag coefficient C_Di",
+                                        d / (wing.speed * wing.speed * wing.radius * wing.chord));
 }
 
 double section_condition_residual(const TwistedWing& wing, double alpha_rad,
                                   const std::function<double(double)>& twist) {
+  constexpr const char* eq = "Eq. (3.57) section condition";
+  detail::check_wing(eq, wing);
+  check::finite(eq, "angle of attack alpha", alpha_rad);
+  if (!twist) throw domain_error(eq, "twist alpha_T must be a callable function, got an empty one");
   const double g = 0.5 * wing.speed * wing.chord * wing.m0;
   double worst = 0.0;
   for (int j = 0; j <= 180; ++j) {
     const double th = 2.0 * pi * j / 180.0;
+    const double at = twist(th);
+    if (!std::isfinite(at))
+      throw domain_error(eq, "twist alpha_T must be finite, got alpha_T(" + format_value(th) +
+                                 ") = " + format_value(at));
     const double res = circulation(wing, th) -
-                       g * (alpha_rad * std::sin(th) + twist(th) - induced_velocity(wing, th) / wing.speed);
+                       g * (alpha_rad * std::sin(th) + at - induced_velocity(wing, th) / wing.speed);
+    // A NaN residual must not be dropped by the maximum.
+    walters::detail::finite_result(eq, "section residual", res);
     worst = std::max(worst, std::abs(res) / g);
   }
-  return worst;
+  return walters::detail::finite_result(eq, "section residual", worst);
 }
 
 } // namespace walters::annular

@@ -1,5 +1,6 @@
 #include "walters/annular/weissinger.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 
 #include <numbers>
@@ -12,12 +13,12 @@ constexpr const char* section = "Section 3.2.2";
 
 double equivalent_aspect_ratio(double aspect_ratio) {
   check::positive(section, "aspect ratio AR", aspect_ratio);
-  return 4.0 * aspect_ratio / std::numbers::pi;
+  return walters::detail::finite_result(section, "result of equivalent_aspect_ratio", 4.0 * aspect_ratio / std::numbers::pi);
 }
 
 double elliptic_lift_curve_slope(double a) {
   check::positive(section, "elliptic aspect ratio AR_n", a);
-  return 2.0 * std::numbers::pi * a / (a + 2.0 * (a + 4.0) / (a + 2.0));
+  return walters::detail::finite_result(section, "result of elliptic_lift_curve_slope", 2.0 * std::numbers::pi * a / (a + 2.0 * (a + 4.0) / (a + 2.0)));
 }
 
 double alternate_lift_curve_slope(double aspect_ratio) {
@@ -26,7 +27,7 @@ double alternate_lift_curve_slope(double aspect_ratio) {
 
 double alternate_lift_coefficient(double aspect_ratio, double alpha_rad) {
   check::finite(section, "angle of attack alpha", alpha_rad);
-  return alternate_lift_curve_slope(aspect_ratio) * alpha_rad;
+  return walters::detail::finite_result(section, "result of alternate_lift_coefficient", alternate_lift_curve_slope(aspect_ratio) * alpha_rad);
 }
 
 } // namespace walters::annular

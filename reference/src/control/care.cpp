@@ -3,6 +3,7 @@
 #include "care_internal.hpp"
 #include "validate.hpp"
 #include "walters/control/errors.hpp"
+#include "walters/error.hpp"
 #include "walters/control/lyapunov.hpp"
 #include "walters/control/ordered_schur.hpp"
 
@@ -137,6 +138,10 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                         const Eigen::MatrixXd& q_in, const Eigen::MatrixXd& r,
                         const CareOptions& options) {
   detail::check_care_problem(ref, a, b, q_in, r);
+  check::positive(ref, "options.residual_tolerance", options.residual_tolerance);
+  check::non_negative(ref, "options.axis_tolerance", options.axis_tolerance);
+  check::at_least(ref, "options.max_newton_steps", options.max_newton_steps, 0);
+  detail::require_pbh_tolerance(ref, "options.pbh", options.pbh.rank, options.pbh.stability);
   const Eigen::Index n = a.rows();
   const Eigen::MatrixXd q = detail::symmetric_part(q_in);
   const Eigen::MatrixXd s = detail::riccati_s(b, r);

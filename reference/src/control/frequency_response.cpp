@@ -19,8 +19,8 @@ void check_index(const FrequencyResponse& f, Eigen::Index out, Eigen::Index in) 
   const Eigen::Index m = f.values.empty() ? 0 : f.values.front().cols();
   if (out < 0 || out >= p || in < 0 || in >= m)
     throw dimension_error(ref, "index out of range",
-                          "(" + std::to_string(out) + ", " + std::to_string(in) + ") for a " +
-                              std::to_string(p) + "x" + std::to_string(m) + " response");
+                          "(out, in) must index a " + std::to_string(p) + "x" + std::to_string(m) +
+                              " response, got (" + std::to_string(out) + ", " + std::to_string(in) + ")");
 }
 
 // Solves (s I - H) X = Y in place for upper Hessenberg H (partial pivoting between adjacent
@@ -117,9 +117,17 @@ Eigen::VectorXd FrequencyResponse::phase_deg(Eigen::Index out, Eigen::Index in, 
   return ph;
 }
 
-double magnitude_db(std::complex<double> z) { return 20.0 * std::log10(std::abs(z)); }
+double magnitude_db(std::complex<double> z) {
+  check::finite(ref, "z.real()", z.real());
+  check::finite(ref, "z.imag()", z.imag());
+  return 20.0 * std::log10(std::abs(z));
+}
 
-double phase_deg(std::complex<double> z) { return std::arg(z) * 180.0 / std::numbers::pi; }
+double phase_deg(std::complex<double> z) {
+  check::finite(ref, "z.real()", z.real());
+  check::finite(ref, "z.imag()", z.imag());
+  return std::arg(z) * 180.0 / std::numbers::pi;
+}
 
 Eigen::VectorXd logspace_omega(double lo, double hi, int count) {
   check::positive(ref, "lowest frequency", lo);

@@ -137,6 +137,7 @@ PbhResult pbh_controllability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
                               detail::shape(b));
   detail::require_finite(ref, "A", a);
   detail::require_finite(ref, "B", b);
+  detail::require_pbh_tolerance(ref, "tol", tol.rank, tol.stability);
   const Eigen::Index n = a.rows();
   PbhResult result;
   result.threshold = tol.rank * std::sqrt(a.squaredNorm() + b.squaredNorm());
@@ -165,6 +166,9 @@ PbhResult pbh_observability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c,
     throw dimension_error(ref, "mismatched shapes",
                           "C must have " + std::to_string(a.cols()) + " columns, got " +
                               detail::shape(c));
+  // Named here: the transposed call below would report A^T and C^T as "A" and "B".
+  detail::require_finite(ref, "A", a);
+  detail::require_finite(ref, "C", c);
   // sigma([A - lambda I; C]) = sigma([A^T - conj(lambda) I, C^T]); A^T has the same modes.
   return pbh_controllability(a.transpose(), c.transpose(), only_unstable, tol);
 }

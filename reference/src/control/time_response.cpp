@@ -42,6 +42,9 @@ ZohModel zoh_discretise(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, doub
   big.topLeftCorner(n, n) = a * h;
   big.topRightCorner(n, m) = b * h;
   const Eigen::MatrixXd e = big.exp();
+  if (!e.allFinite())
+    throw walters::domain_error(ref, "exp([A B; 0 0] h) must be finite (A h overflows), got a "
+                                     "non-finite entry for h = " + format_value(h));
   return {e.topLeftCorner(n, n), e.topRightCorner(n, m)};
 }
 
@@ -73,6 +76,9 @@ TimeResponse simulate_zoh(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
     if (k + 1 < steps) x = zoh.Phi * x + zoh.Gamma * u.row(k).transpose();
   }
   out.y = out.x * c.transpose() + u * d.transpose();
+  if (!out.x.allFinite() || !out.y.allFinite())
+    throw walters::domain_error(ref, "the sampled response must stay finite (it overflows: A is "
+                                     "unstable over this horizon), got a non-finite sample");
   return out;
 }
 
@@ -82,10 +88,13 @@ TimeResponse step_response(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   check_ab(a, b);
   if (input < 0 || input >= b.cols())
     throw dimension_error(ref, "index out of range",
-                          "input index " + std::to_string(input) + " for " +
-                              std::to_string(b.cols()) + " input(s)");
+                          "input index must be in [0, " + std::to_string(b.cols()) + "), got " +
+                              std::to_string(input));
   check::non_negative(ref, "final time t_end", t_end);
   check::positive(ref, "sample interval h", h);
+  if (!(t_end / h <= 1e7))
+    throw walters::domain_error(ref, "sample count t_end/h must be <= 1e7, got " +
+                                         format_value(t_end / h));
   const auto steps = static_cast<Eigen::Index>(std::floor(t_end / h * (1.0 + 1e-12))) + 1;
   Eigen::MatrixXd u = Eigen::MatrixXd::Zero(steps, b.cols());
   u.col(input).setOnes();

@@ -39,14 +39,15 @@ void require_finite(std::string_view ref, std::string_view name, const Eigen::Ma
       if (!std::isfinite(m(i, j)))
         throw non_finite_error(ref, "non-finite entry",
                                std::string(name) + "(" + std::to_string(i) + "," +
-                                   std::to_string(j) + ") = " + fmt(m(i, j)));
+                                   std::to_string(j) + ") must be finite, got " + fmt(m(i, j)));
 }
 
 void require_finite(std::string_view ref, std::string_view name, const Eigen::VectorXd& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!std::isfinite(v(i)))
       throw non_finite_error(ref, "non-finite entry",
-                             std::string(name) + "(" + std::to_string(i) + ") = " + fmt(v(i)));
+                             std::string(name) + "(" + std::to_string(i) + ") must be finite, got " +
+                                 fmt(v(i)));
 }
 
 namespace {
@@ -57,8 +58,9 @@ void require_r_spd(std::string_view ref, const Eigen::MatrixXd& r) {
   const double asym = asymmetry(r);
   if (asym > symmetry_tol * r.norm())
     throw r_not_positive_definite_error(ref, "R not symmetric positive definite",
-                                        "||R - R^T||_F = " + fmt(asym) + " > " +
-                                            fmt(symmetry_tol) + " ||R||_F");
+                                        "R must be symmetric to ||R - R^T||_F <= " +
+                                            fmt(symmetry_tol) + " ||R||_F, got ||R - R^T||_F = " +
+                                            fmt(asym));
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetric_part(r),
                                                            Eigen::EigenvaluesOnly);
   const double lo = eig.eigenvalues().minCoeff(), hi = eig.eigenvalues().maxCoeff();
@@ -66,16 +68,17 @@ void require_r_spd(std::string_view ref, const Eigen::MatrixXd& r) {
       static_cast<double>(r.rows()) * std::numeric_limits<double>::epsilon() * std::abs(hi);
   if (!(lo > floor) || !(hi > 0.0))
     throw r_not_positive_definite_error(ref, "R not symmetric positive definite",
-                                        "smallest eigenvalue of R is " + fmt(lo) +
-                                            ", need > m eps lambda_max = " + fmt(floor));
+                                        "R must have its smallest eigenvalue > m eps lambda_max = " +
+                                            fmt(floor) + ", got " + fmt(lo));
 }
 
 void require_q_symmetric(std::string_view ref, const Eigen::MatrixXd& q) {
   const double asym = asymmetry(q);
   if (asym > symmetry_tol * q.norm())
     throw q_not_symmetric_error(ref, "Q not symmetric",
-                                "||Q - Q^T||_F = " + fmt(asym) + " > " + fmt(symmetry_tol) +
-                                    " ||Q||_F = " + fmt(symmetry_tol * q.norm()));
+                                "Q must be symmetric to ||Q - Q^T||_F <= " + fmt(symmetry_tol) +
+                                    " ||Q||_F = " + fmt(symmetry_tol * q.norm()) +
+                                    ", got ||Q - Q^T||_F = " + fmt(asym));
 }
 
 void require_q_psd(std::string_view ref, const Eigen::MatrixXd& q) {
@@ -85,8 +88,9 @@ void require_q_psd(std::string_view ref, const Eigen::MatrixXd& q) {
   const double floor = -1e-12 * std::max(hi, 0.0);
   if (lo < floor)
     throw q_not_positive_semidefinite_error(ref, "Q not positive semidefinite",
-                                            "smallest eigenvalue of Q is " + fmt(lo) +
-                                                " < -1e-12 lambda_max(Q) = " + fmt(floor));
+                                            "Q must have its smallest eigenvalue >= -1e-12 "
+                                            "lambda_max(Q) = " +
+                                                fmt(floor) + ", got " + fmt(lo));
 }
 
 void check_care_problem(std::string_view ref, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -105,6 +109,12 @@ void check_care_problem(std::string_view ref, const Eigen::MatrixXd& a, const Ei
   require_finite(ref, "R", r);
   require_r_spd(ref, r);
   require_q_symmetric(ref, q);
+}
+
+void require_pbh_tolerance(std::string_view ref, std::string_view name, double rank,
+                           double stability) {
+  check::non_negative(ref, std::string(name) + ".rank", rank);
+  check::non_negative(ref, std::string(name) + ".stability", stability);
 }
 
 } // namespace walters::control::detail

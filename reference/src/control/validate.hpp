@@ -32,6 +32,10 @@ void require_q_symmetric(std::string_view ref, const Eigen::MatrixXd& q);
 /// lambda_min(Q) >= -psd_tol * max(lambda_max(Q), 0) with psd_tol = 1e-12 (n eps-ish slack).
 void require_q_psd(std::string_view ref, const Eigen::MatrixXd& q);
 
+/// PBH tolerances finite and >= 0 (`name`.rank, `name`.stability); walters::domain_error.
+void require_pbh_tolerance(std::string_view ref, std::string_view name, double rank,
+                           double stability);
+
 /// Checks of a full (A, B, Q, R) problem: shapes, finiteness, R SPD, Q symmetric.
 void check_care_problem(std::string_view ref, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r);

@@ -28,12 +28,12 @@ Eigen::Matrix<double, 5, 6> control_from_surface_matrix() {
 }
 
 Eigen::Matrix<double, 6, 1> surface_angles(const Eigen::Matrix<double, 5, 1>& control) {
-  for (int i = 0; i < 5; ++i) check::finite("Section 5.1.1", "control angle", control(i));
+  for (int i = 0; i < 5; ++i) check::finite("Section 5.1.1", "control angle control(" + std::to_string(i) + ")", control(i));
   return surface_from_control_matrix() * control;
 }
 
 Eigen::Matrix<double, 5, 1> control_angles(const Eigen::Matrix<double, 6, 1>& surfaces) {
-  for (int i = 0; i < 6; ++i) check::finite("Section 5.1.1", "surface angle", surfaces(i));
+  for (int i = 0; i < 6; ++i) check::finite("Section 5.1.1", "surface angle surfaces(" + std::to_string(i) + ")", surfaces(i));
   return control_from_surface_matrix() * surfaces;
 }
 

@@ -1,5 +1,6 @@
 #include "walters/maglev/maglev_state_space.hpp"
 
+#include "maglev_checks.hpp"
 #include "walters/error.hpp"
 
 #include <cmath>
@@ -27,9 +28,17 @@ Eigen::VectorXd longitudinal_rates(const MaglevParameters& p, MaglevModel model,
                                    const Eigen::Vector2d& d, const FlexibleReading& reading) {
   constexpr const char* eq = "Eq. (3.77)";
   const Eigen::Index n = n_states(model);
-  if (x.size() != n) throw domain_error(eq, "state vector must have " + std::to_string(n) + " entries, got " + std::to_string(x.size()));
+  if (model != MaglevModel::rigid && model != MaglevModel::flexible)
+    throw domain_error(eq, "model must be rigid or flexible, got " +
+                               std::to_string(static_cast<int>(model)));
+  if (x.size() != n)
+    throw domain_error(eq, "state vector x must have " + std::to_string(n) + " entries, got " +
+                               std::to_string(x.size()));
   if (u.size() != 2 && u.size() != 3)
-    throw domain_error(eq, "control vector must have 2 or 3 entries, got " + std::to_string(u.size()));
+    throw domain_error(eq, "control vector u must have 2 or 3 entries, got " + std::to_string(u.size()));
+  walters::detail::finite_entries(eq, "state vector x", x);
+  walters::detail::finite_entries(eq, "control vector u", u);
+  walters::detail::finite_entries(eq, "disturbance vector d", d);
   const MaglevState s = unpack(model, x);
   MaglevControls c;
   c.alpha_z = u(0);
@@ -52,6 +61,9 @@ Eigen::VectorXd longitudinal_rates(const MaglevParameters& p, MaglevModel model,
 Eigen::VectorXd longitudinal_trim(const MaglevParameters& p, MaglevModel model,
                                   const FlexibleReading& reading) {
   constexpr const char* eq = "Eq. (3.77)";
+  if (model != MaglevModel::rigid && model != MaglevModel::flexible)
+    throw domain_error(eq, "model must be rigid or flexible, got " +
+                               std::to_string(static_cast<int>(model)));
   check_parameters(p, eq, model == MaglevModel::flexible);
   const Eigen::Index n = n_states(model);
   const Eigen::Index k = n / 2; // unknown positions z, theta[, delta] at even indices
@@ -120,6 +132,9 @@ LongitudinalModel linearise_longitudinal(const MaglevParameters& p, MaglevModel 
                     longitudinal_rates(p, model, x0, u0, dm, reading)) / (2 * step);
   }
   out.trim = unpack(model, x0);
+  walters::detail::finite_result_entries(eq, "entry of A", out.A);
+  walters::detail::finite_result_entries(eq, "entry of B", out.B);
+  walters::detail::finite_result_entries(eq, "entry of G", out.G);
   return out;
 }
 

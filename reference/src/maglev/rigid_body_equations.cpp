@@ -1,5 +1,6 @@
 #include "walters/maglev/rigid_body_equations.hpp"
 
+#include "maglev_checks.hpp"
 #include "walters/error.hpp"
 #include "walters/maglev/coil_gaps.hpp"
 
@@ -20,6 +21,8 @@ double prop_lever(const MaglevParameters& p, int n) { return n == 0 ? p.propulsi
 CoilGapSet coil_gaps(const MaglevParameters& p, const MaglevState& x, const MaglevDisturbance& d,
                      bool flexible) {
   check_parameters(p, "Section 3.3.2");
+  detail::check_state("Section 3.3.2", x);
+  detail::check_disturbance("Section 3.3.2", d);
   CoilGapSet g;
   for (int n = 0; n < n_levitation; ++n) {
     const double pitch = (flexible && n >= 2) ? x.theta - x.delta : x.theta;
@@ -40,12 +43,15 @@ double trim_thrust_per_coil(const MaglevParameters& p) {
   const double d_a = 0.5 * p.density * p.speed * p.speed * p.drag_area;
   const double d_m =
       p.magnetic_drag_ratio * std::sqrt(p.reference_speed / p.speed) * p.mass * p.gravity;
-  return (d_a + d_m) / n_propulsion;
+  return walters::detail::finite_result("Eq. (3.76)", "trim thrust T_0", (d_a + d_m) / n_propulsion);
 }
 
 MaglevLoads maglev_loads(const MaglevParameters& p, const MaglevState& x, const MaglevControls& c,
                          const MaglevDisturbance& d, bool flexible) {
   check_parameters(p, "Eq. (3.76)");
+  detail::check_state("Eq. (3.76)", x);
+  detail::check_controls("Eq. (3.76)", c);
+  detail::check_disturbance("Eq. (3.76)", d);
   const double along = x.u + p.speed;
   check::positive("Eq. (3.76)", "speed u + u0", along);
   const CoilGapSet g = coil_gaps(p, x, d, flexible);
@@ -93,7 +99,7 @@ MaglevLoads maglev_loads(const MaglevParameters& p, const MaglevState& x, const 
   l.L_M = lev * p.cg_depth * sum_sin + (p.magnetic_height - p.cg_depth) * side;
   l.L_A = qa * p.roll_arm * along * along * c.alpha_ro +
           body * p.body_side_area * p.aero_depth * p.body_lift_slope;
-  return l;
+  return detail::check_loads_result("Eq. (3.76)", l);
 }
 
 MaglevState rigid_body_rates(const MaglevParameters& p, const MaglevState& x,
@@ -114,7 +120,7 @@ MaglevState rigid_body_rates(const MaglevParameters& p, const MaglevState& x,
   r.v = p.speed * x.r + (l.Y_M + l.Y_A) / m;                               // (3.79)
   r.r = (l.N_M + l.N_A) / p.yaw_inertia;                                   // (3.80)
   r.p = (l.L_M + l.L_A) / p.roll_inertia;                                  // (3.81)
-  return r;
+  return detail::check_rates("Eq. (3.76)-(3.87)", r);
 }
 
 } // namespace walters::maglev

@@ -1,5 +1,6 @@
 #include "walters/maglev/surface_comparison.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 #include "walters/maglev/control_mixing.hpp"
 
@@ -10,7 +11,7 @@ constexpr const char* where = "Section 5.1.1";
 double dynamic_pressure(double density, double speed) {
   check::positive(where, "density rho", density);
   check::non_negative(where, "speed u0", speed);
-  return 0.5 * density * speed * speed;
+  return walters::detail::finite_result(where, "result of dynamic_pressure", 0.5 * density * speed * speed);
 }
 } // namespace
 

@@ -1,6 +1,7 @@
 #include "walters/towed/derivatives.hpp"
 
 #include "walters/annular/lifting_line.hpp"
+#include "towed_checks.hpp"
 #include "walters/error.hpp"
 
 #include <cmath>
@@ -18,7 +19,7 @@ double vehicle_lift_coefficient(double lift, double rho, double u0, double area)
   check::positive(eq, "density rho", rho);
   check::positive(eq, "speed U0", u0);
   check::positive(eq, "area S", area);
-  return lift / (0.5 * rho * u0 * u0 * area);
+  return walters::detail::finite_result(eq, "lift coefficient C_Lv", lift / (0.5 * rho * u0 * u0 * area));
 }
 
 double vehicle_lift_curve_slope(double slope_aft, double slope_fore, double area_fore,
@@ -27,31 +28,31 @@ double vehicle_lift_curve_slope(double slope_aft, double slope_fore, double area
   check::positive(eq, "fore ring slope", slope_fore);
   check::positive(eq, "fore area S_F", area_fore);
   check::positive(eq, "aft area S", area);
-  return slope_aft + area_fore / area * slope_fore;
+  return walters::detail::finite_result(eq, "vehicle slope", slope_aft + area_fore / area * slope_fore);
 }
 
 double polar_induced_drag_factor(double aspect_ratio) {
   check::positive(eq, "aspect ratio A", aspect_ratio);
-  return 1.0 / (pi * aspect_ratio);
+  return walters::detail::finite_result(eq, "induced-drag factor K", 1.0 / (pi * aspect_ratio));
 }
 
 double vehicle_drag_coefficient(double C_D0, double C_Lv, double K) {
   check::non_negative(eq, "zero-lift drag C_D0", C_D0);
   check::finite(eq, "lift coefficient C_Lv", C_Lv);
   check::positive(eq, "induced-drag factor K", K);
-  return C_D0 + K * C_Lv * C_Lv;
+  return walters::detail::finite_result(eq, "drag coefficient C_Dv", C_D0 + K * C_Lv * C_Lv);
 }
 
 double drag_curve_slope(double C_Lv, double slope_vehicle, double K) {
   check::finite(eq, "lift coefficient C_Lv", C_Lv);
   check::positive(eq, "vehicle slope", slope_vehicle);
   check::positive(eq, "induced-drag factor K", K);
-  return 2.0 * K * C_Lv * slope_vehicle;
+  return walters::detail::finite_result(eq, "drag slope", 2.0 * K * C_Lv * slope_vehicle);
 }
 
 double control_surface_slope(double aspect_ratio) {
   check::positive(eq, "control surface aspect ratio A_c", aspect_ratio);
-  return 2.0 * pi * aspect_ratio / (2.0 + aspect_ratio);
+  return walters::detail::finite_result(eq, "control slope", 2.0 * pi * aspect_ratio / (2.0 + aspect_ratio));
 }
 
 double thin_aerofoil_flap_moment_slope(double flap_chord_ratio) {
@@ -109,6 +110,8 @@ TowedAerodynamics stability_derivatives(const RingWingGeometry& g, const FlightC
   d.M_eta = q * S * l * rF * sF * a.control_slope;
   d.M_xi = -q * S * l * dCm_dxi;
   d.M_Axi = -d.M_xi;
+  detail::check_derivatives(eq, d, "derivative (the inputs overflow it) d");
+  walters::detail::finite_result(eq, "steady drag D_v", a.D_v);
   return a;
 }
 
@@ -125,10 +128,17 @@ TowedAerodynamics stability_derivatives(const RingWingGeometry& g, const FlightC
 }
 
 Loads perturbation_loads(const StabilityDerivatives& d, const State& x, double eta, double xi) {
+  constexpr const char* eq_loads = "Section 3.3.1 perturbation loads";
+  detail::check_derivatives(eq_loads, d);
+  detail::check_state(eq_loads, x);
+  check::finite(eq_loads, "control eta", eta);
+  check::finite(eq_loads, "control xi", xi);
   const double u = x(0), w = x(1), q = x(3), de = x(4), nu = x(5);
-  return {d.X_u * u + d.X_w * w, d.Z_u * u + d.Z_w * w + d.Z_delta * de,
-          d.M_w * w + d.M_q * q + d.M_delta * de + d.M_nu * nu + d.M_eta * eta + d.M_xi * xi,
-          d.M_Aw * w + d.M_Aq * q + d.M_Adelta * de + d.M_Anu * nu + d.M_Axi * xi};
+  const Loads l{d.X_u * u + d.X_w * w, d.Z_u * u + d.Z_w * w + d.Z_delta * de,
+                d.M_w * w + d.M_q * q + d.M_delta * de + d.M_nu * nu + d.M_eta * eta + d.M_xi * xi,
+                d.M_Aw * w + d.M_Aq * q + d.M_Adelta * de + d.M_Anu * nu + d.M_Axi * xi};
+  for (const double v : {l.X, l.Z, l.M, l.M_A}) walters::detail::finite_result(eq_loads, "load", v);
+  return l;
 }
 
 } // namespace walters::towed

@@ -1,5 +1,6 @@
 #include "walters/towed/equations_of_motion.hpp"
 
+#include "towed_checks.hpp"
 #include "walters/error.hpp"
 
 #include <cmath>
@@ -50,7 +51,8 @@ double net_aft_inertia(const MassProperties& body) {
   check::positive(eq, "aft body inertia B_A", body.B_A);
   check::finite(eq, "offset c1", body.c1);
   check::finite(eq, "offset c3", body.c3);
-  return body.B_A + body.m_A * body.c1 * body.c3;
+  return walters::detail::finite_result(eq, "net aft inertia B1",
+                                        body.B_A + body.m_A * body.c1 * body.c3);
 }
 
 namespace {
@@ -69,6 +71,8 @@ State nonlinear_rates(const MassProperties& body, const Cable& cable, double k, 
                       const Loads& loads, double g) {
   constexpr const char* eq = "Eq. (3.65)-(3.68)";
   check_rate_inputs(body, cable, k, g, eq);
+  detail::check_state(eq, x);
+  detail::check_loads(eq, loads);
   const double u = x(0), q = x(3), th = x(2), de = x(4);
   const double P = loads.M - body.c2 * cable.F * std::sin(th + cable.gamma);
   const double Q = loads.M_A + k * de + body.m_A * body.c3 * g;
@@ -84,13 +88,15 @@ State nonlinear_rates(const MassProperties& body, const Cable& cable, double k, 
   r(3) = qd;
   r(4) = x(5);
   r(5) = dd;
-  return r;
+  return detail::check_rates(eq, r);
 }
 
 State small_angle_rates(const MassProperties& body, const Cable& cable, double k, const State& x,
                         const Loads& loads, double g) {
   constexpr const char* eq = "Eq. (3.65)-(3.68), small angle, c2 = 0";
   check_rate_inputs(body, cable, k, g, eq);
+  detail::check_state(eq, x);
+  detail::check_loads(eq, loads);
   const double u = x(0), q = x(3), th = x(2), de = x(4);
   const double sg = std::sin(cable.gamma), cg = std::cos(cable.gamma);
   const double Q = loads.M_A + k * de + body.m_A * body.c3 * g;
@@ -103,7 +109,7 @@ State small_angle_rates(const MassProperties& body, const Cable& cable, double k
   r(3) = qd;
   r(4) = x(5);
   r(5) = dd;
-  return r;
+  return detail::check_rates(eq, r);
 }
 
 Loads trim_loads(const MassProperties& body, const Cable& cable, double k, double theta0,
@@ -113,9 +119,11 @@ Loads trim_loads(const MassProperties& body, const Cable& cable, double k, doubl
   check::finite(eq, "trim pitch theta0", theta0);
   check::finite(eq, "trim deflection delta0", delta0);
   const double a = theta0 + cable.gamma;
-  return {body.m * g * std::sin(theta0) - cable.F * std::cos(a),
+  const Loads l{body.m * g * std::sin(theta0) - cable.F * std::cos(a),
           -cable.F * std::sin(a) - body.m * g * std::cos(theta0), body.c2 * cable.F * std::sin(a),
           -k * delta0 - body.m_A * body.c3 * g};
+  for (const double v : {l.X, l.Z, l.M, l.M_A}) walters::detail::finite_result(eq, "trim load", v);
+  return l;
 }
 
 Cable cable_from_lift_and_drag(double lift, double drag, double mass, double g) {
@@ -125,7 +133,8 @@ Cable cable_from_lift_and_drag(double lift, double drag, double mass, double g) 
   check::positive(eq, "vehicle mass m", mass);
   check::positive(eq, "gravity g", g);
   const double fs = lift - mass * g;
-  return {std::hypot(fs, drag), std::atan2(fs, drag)};
+  return {walters::detail::finite_result(eq, "tow force F", std::hypot(fs, drag)),
+          std::atan2(fs, drag)};
 }
 
 double deflection_acceleration(const MassProperties& body, double k, double M, double M_A,
@@ -136,7 +145,9 @@ double deflection_acceleration(const MassProperties& body, double k, double M, d
   check::finite(eq, "moment M", M);
   check::finite(eq, "aft moment M_A", M_A);
   check::finite(eq, "deflection delta", delta);
-  return (body.B_A * M - body.B * (M_A + k * delta)) / (b_minus_b1(body, eq) * body.B_A);
+  return walters::detail::finite_result(
+      eq, "deflection acceleration G",
+      (body.B_A * M - body.B * (M_A + k * delta)) / (b_minus_b1(body, eq) * body.B_A));
 }
 
 State linear_rates(const MassProperties& body, const SteadyFlight& flight, double k,
@@ -147,6 +158,8 @@ State linear_rates(const MassProperties& body, const SteadyFlight& flight, doubl
   check::positive(eq, "trim speed u0", flight.u0);
   check::finite(eq, "steady lift L_v", flight.L_v);
   check::finite(eq, "steady drag D_v", flight.D_v);
+  detail::check_state(eq, x);
+  detail::check_loads(eq, loads);
   const double G = deflection_acceleration(body, k, loads.M, loads.M_A, x(4));
   const double b1 = net_aft_inertia(body);
   State r;
@@ -156,7 +169,7 @@ State linear_rates(const MassProperties& body, const SteadyFlight& flight, doubl
   r(3) = (loads.M + b1 * G) / body.B;
   r(4) = x(5);
   r(5) = G;
-  return r;
+  return detail::check_rates(eq, r);
 }
 
 } // namespace walters::towed

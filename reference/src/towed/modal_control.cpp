@@ -4,6 +4,7 @@
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/lqr.hpp"
 #include "walters/control/stabilisability.hpp"
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -18,6 +19,29 @@ namespace walters::towed {
 namespace {
 constexpr const char* eq = "Section 3.3.3 Bryson weights";
 constexpr double deg = std::numbers::pi / 180.0;
+constexpr const char* eq_response = "Figure 5-18 gust response";
+constexpr const char* eq_mode = "Eq. (3.75) flexible mode";
+
+void check_maxima(const char* ref, const BrysonMaxima& x, bool controls_too) {
+  check::positive(ref, "Bryson maximum maxima.u", x.u);
+  check::positive(ref, "Bryson maximum maxima.w", x.w);
+  check::positive(ref, "Bryson maximum maxima.theta", x.theta);
+  check::positive(ref, "Bryson maximum maxima.q", x.q);
+  check::positive(ref, "Bryson maximum maxima.delta", x.delta);
+  check::positive(ref, "Bryson maximum maxima.nu", x.nu);
+  if (!controls_too) return;
+  check::positive(ref, "Bryson maximum maxima.eta", x.eta);
+  check::positive(ref, "Bryson maximum maxima.xi", x.xi);
+  check::positive(ref, "control weight maxima.rho", x.rho);
+}
+
+// A (6x6) and L (6) of the towed model, finite; omega finite.
+void check_a_l(const char* ref, const Eigen::MatrixXd& A, const Eigen::VectorXd& L) {
+  walters::detail::require_shape(ref, "A", A, 6, 6);
+  walters::detail::require_size(ref, "L", L, 6);
+  walters::detail::finite_entries(ref, "A", A);
+  walters::detail::finite_entries(ref, "L", L);
+}
 
 Eigen::MatrixXd control_columns(const StateSpace& model, ControlSet controls) {
   if (controls == ControlSet::eta_only) return model.B.leftCols<1>();
@@ -30,8 +54,9 @@ BrysonMaxima nominal_bryson_maxima() {
 }
 
 ModalDesign modal_lqr(const StateSpace& model, const BrysonMaxima& x, ControlSet controls) {
-  for (double v : {x.u, x.w, x.theta, x.q, x.delta, x.nu, x.eta, x.xi, x.rho})
-    check::positive(eq, "Bryson maximum or rho", v);
+  check_maxima(eq, x, true);
+  walters::detail::finite_entries(eq, "model.A", model.A);
+  walters::detail::finite_entries(eq, "model.B", model.B);
   Eigen::VectorXd y_max(6);
   y_max << x.u, x.w, x.theta, x.q, x.delta, x.nu;
   const Eigen::MatrixXd b = control_columns(model, controls);
@@ -49,12 +74,16 @@ ModalDesign modal_lqr(const StateSpace& model, const BrysonMaxima& x, ControlSet
 }
 
 bool towed_stabilisable(const StateSpace& model, ControlSet controls) {
+  walters::detail::finite_entries("Section 3.3.3 PBH test", "model.A", model.A);
+  walters::detail::finite_entries("Section 3.3.3 PBH test", "model.B", model.B);
   const Eigen::MatrixXd a = model.A;
   return control::is_stabilisable(a, control_columns(model, controls));
 }
 
 Eigen::VectorXcd gust_to_w_response(const Eigen::MatrixXd& A, const Eigen::VectorXd& L,
                                     const Eigen::VectorXd& omega) {
+  check_a_l(eq_response, A, L);
+  walters::detail::finite_entries(eq_response, "omega", omega);
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(1, A.rows());
   c(0, 1) = 1.0;
   const auto fr = control::frequency_response(A, L, c, Eigen::MatrixXd::Zero(1, 1), omega);
@@ -65,6 +94,8 @@ Eigen::VectorXcd gust_to_w_response(const Eigen::MatrixXd& A, const Eigen::Vecto
 
 FlexibleMode flexible_mode(const Eigen::MatrixXd& A, const Eigen::VectorXd& L,
                            const BrysonMaxima& x) {
+  check_a_l(eq_mode, A, L);
+  check_maxima(eq_mode, x, false);
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A);
   const Eigen::VectorXd scale = (Eigen::VectorXd(6) << x.u, x.w, x.theta, x.q, x.delta, x.nu).finished();
   // Share of each eigenvector (scaled by the maxima) in delta and nu.
@@ -105,6 +136,10 @@ FlexibleMode flexible_mode(const Eigen::MatrixXd& A, const Eigen::VectorXd& L,
   }
   const Eigen::VectorXd om = control::logspace_omega(0.5 * mode.frequency, 2.0 * mode.frequency, 400);
   const Eigen::VectorXcd h = gust_to_w_response(A, L, om);
+  if (!std::isfinite(mode.frequency) || !(mode.frequency > 0.0))
+    throw domain_error(eq_mode, "flexible mode: natural frequency must be finite and > 0 (A has a "
+                                "zero or overflowing eigenvalue), got " +
+                                    format_value(mode.frequency));
   mode.peak_gain_db = -1e300;
   for (Eigen::Index i = 0; i < om.size(); ++i) {
     const double db = control::magnitude_db(h(i));
@@ -113,6 +148,8 @@ FlexibleMode flexible_mode(const Eigen::MatrixXd& A, const Eigen::VectorXd& L,
       mode.peak_frequency = om(i);
     }
   }
+  walters::detail::finite_result(eq_mode, "damping", mode.damping);
+  walters::detail::finite_result(eq_mode, "peak gain (dB)", mode.peak_gain_db);
   return mode;
 }
 

@@ -1,5 +1,6 @@
 #include "walters/towed/spring_stiffness.hpp"
 
+#include "towed_checks.hpp"
 #include "walters/error.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -17,6 +18,7 @@ Eigen::Matrix4d rigid_body_matrix(const MassProperties& body, const SteadyFlight
   check::positive(eq, "trim speed u0", flight.u0);
   check::finite(eq, "steady lift L_v", flight.L_v);
   check::finite(eq, "steady drag D_v", flight.D_v);
+  detail::check_derivatives(eq, d);
   Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
   A(0, 0) = d.X_u / body.m;
   A(0, 1) = d.X_w / body.m;
@@ -28,11 +30,12 @@ Eigen::Matrix4d rigid_body_matrix(const MassProperties& body, const SteadyFlight
   A(2, 3) = 1.0;
   A(3, 1) = d.M_w / body.B;
   A(3, 3) = d.M_q / body.B;
+  walters::detail::finite_result_entries(eq, "entry of the rigid-body matrix", A);
   return A;
 }
 
 std::complex<double> short_period_eigenvalue(const Eigen::Matrix4d& A4) {
-  if (!A4.allFinite()) throw domain_error(eq, "rigid-body matrix must be finite");
+  walters::detail::finite_entries(eq, "rigid-body matrix A4", A4);
   const Eigen::Vector4cd ev = Eigen::EigenSolver<Eigen::Matrix4d>(A4, false).eigenvalues();
   std::complex<double> best{0.0, 0.0};
   for (int i = 0; i < 4; ++i)
@@ -45,7 +48,7 @@ std::complex<double> short_period_eigenvalue(const Eigen::Matrix4d& A4) {
 double spring_stiffness(double omega_s, double B_A) {
   check::positive(eq, "frequency omega_s", omega_s);
   check::positive(eq, "aft body inertia B_A", B_A);
-  return omega_s * omega_s * B_A;
+  return walters::detail::finite_result(eq, "stiffness k", omega_s * omega_s * B_A);
 }
 
 } // namespace walters::towed

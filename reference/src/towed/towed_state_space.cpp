@@ -1,5 +1,6 @@
 #include "walters/towed/towed_state_space.hpp"
 
+#include "towed_checks.hpp"
 #include "walters/error.hpp"
 
 #include <algorithm>
@@ -15,6 +16,7 @@ StateSpace towed_state_space(const MassProperties& body, const SteadyFlight& fli
   check::positive(eq, "trim speed u0", flight.u0);
   check::finite(eq, "steady lift L_v", flight.L_v);
   check::finite(eq, "steady drag D_v", flight.D_v);
+  detail::check_derivatives(eq, d);
   const double m = body.m, B = body.B, BA = body.B_A;
   const double B1 = net_aft_inertia(body);
   const double Delta = (B - B1) * BA;
@@ -57,6 +59,9 @@ StateSpace towed_state_space(const MassProperties& body, const SteadyFlight& fli
   s.B(5, 1) = gx;
   s.L(1) = d.Z_w / m;
   s.L(3) = d.M_w / B;
+  walters::detail::finite_result_entries(eq, "entry of A", s.A);
+  walters::detail::finite_result_entries(eq, "entry of B", s.B);
+  walters::detail::finite_result_entries(eq, "entry of L", s.L);
   return s;
 }
 
@@ -66,6 +71,7 @@ StateSpace numerical_linearisation(const MassProperties& body, const Cable& cabl
   constexpr const char* eq = "Eq. (3.65)-(3.68) linearisation";
   check_mass_properties(body, eq);
   check::positive(eq, "trim speed u0", u0);
+  detail::check_derivatives(eq, d);
   const Loads trim = trim_loads(body, cable, k, theta0, delta0, g);
   State x0;
   x0 << u0, 0.0, theta0, 0.0, delta0, 0.0;
@@ -98,6 +104,7 @@ StateSpace numerical_linearisation(const MassProperties& body, const Cable& cabl
   s.A = J.leftCols<6>();
   s.B = J.middleCols<2>(6);
   s.L = J.col(8);
+  walters::detail::finite_result_entries(eq, "Jacobian entry", J);
   return s;
 }
 

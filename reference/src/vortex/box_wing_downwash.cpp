@@ -1,5 +1,6 @@
 #include "walters/vortex/box_wing_downwash.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -22,7 +23,7 @@ double fvs_vortex_strength(double speed, double root_chord, double tip_chord, do
   check::positive(eq, "tip chord c_t", tip_chord);
   check::positive(eq, "lift-curve slope dCL/dalpha", lift_slope);
   check::finite(eq, "angle of attack alpha", alpha_rad);
-  return speed / 4.0 * (root_chord + tip_chord) * lift_slope * alpha_rad;
+  return walters::detail::finite_result(eq, "result of fvs_vortex_strength", speed / 4.0 * (root_chord + tip_chord) * lift_slope * alpha_rad);
 }
 
 VortexAtBoxWing vortex_at_box_wing(double circulation, double speed, double a0, double theta,
@@ -57,7 +58,16 @@ BoxWingDownwash::BoxWingDownwash(const BoxWingGeometry& geometry, const VortexAt
                                     format_value(v_.y0));
 }
 
+namespace {
+void check_panel(const char* eq, BoxPanel panel) {
+  if (panel != BoxPanel::ahs && panel != BoxPanel::asvs && panel != BoxPanel::apvs)
+    throw domain_error(eq, "panel must be ahs, asvs or apvs, got " +
+                               std::to_string(static_cast<int>(panel)));
+}
+} // namespace
+
 std::array<double, 2> BoxWingDownwash::psi_bounds(BoxPanel panel) const {
+  check_panel(section, panel);
   const double zv = v_.a0 - v_.z0;
   switch (panel) {
   case BoxPanel::ahs:
@@ -72,58 +82,63 @@ std::array<double, 2> BoxWingDownwash::psi_bounds(BoxPanel panel) const {
 }
 
 double BoxWingDownwash::coordinate_at_psi(BoxPanel panel, double psi) const {
+  check_panel(section, panel);
   check::finite(section, "angle psi", psi);
   const double zv = v_.a0 - v_.z0;
   switch (panel) {
   case BoxPanel::ahs:
-    return v_.y0 + h_ * std::cos(psi) / std::sin(psi);
+    return walters::detail::finite_result(section, "result of coordinate_at_psi", v_.y0 + h_ * std::cos(psi) / std::sin(psi));
   case BoxPanel::asvs:
-    return zv + (g_.l_y - v_.y0) * std::tan(psi);
+    return walters::detail::finite_result(section, "result of coordinate_at_psi", zv + (g_.l_y - v_.y0) * std::tan(psi));
   case BoxPanel::apvs:
-    return zv - (g_.l_y + v_.y0) * std::tan(psi);
+    return walters::detail::finite_result(section, "result of coordinate_at_psi", zv - (g_.l_y + v_.y0) * std::tan(psi));
   }
   throw domain_error(section, "unknown panel");
 }
 
 double BoxWingDownwash::induced_velocity_psi(BoxPanel panel, double psi, bool as_printed) const {
+  check_panel(section, panel);
   check::finite(section, "angle psi", psi);
   const double k = v_.circulation / (4.0 * pi);
   const double s = std::sin(psi), c = std::cos(psi), x0 = v_.x0;
   switch (panel) {
   case BoxPanel::ahs:
-    return k / h_ * (1.0 + x0 / std::sqrt(x0 * x0 + h_ * h_ / (s * s))) * s * c;
+    return walters::detail::finite_result(section, "result of induced_velocity_psi", k / h_ * (1.0 + x0 / std::sqrt(x0 * x0 + h_ * h_ / (s * s))) * s * c);
   case BoxPanel::asvs: {
     const double e = g_.l_y - v_.y0;
-    return -k / e * (1.0 + x0 / std::sqrt(x0 * x0 + e * e / (c * c))) * s * c;
+    return walters::detail::finite_result(section, "result of induced_velocity_psi", -k / e * (1.0 + x0 / std::sqrt(x0 * x0 + e * e / (c * c))) * s * c);
   }
   case BoxPanel::apvs: {
     const double e = g_.l_y + v_.y0;
     const double r2 = as_printed ? e * e * c * c : e * e / (c * c);
-    return k / e * (1.0 + x0 / std::sqrt(x0 * x0 + r2)) * s * c;
+    return walters::detail::finite_result(section, "result of induced_velocity_psi", k / e * (1.0 + x0 / std::sqrt(x0 * x0 + r2)) * s * c);
   }
   }
   throw domain_error(section, "unknown panel");
 }
 
 double BoxWingDownwash::epsilon(BoxPanel panel, double s) const {
-  check::finite("Eq. (5.5)", "coordinate", s);
+  check_panel("Eq. (5.5)", panel);
+  check::finite("Eq. (5.5)", "coordinate s", s);
   const double k = v_.circulation / (4.0 * pi * v_.speed);
   const double x0 = v_.x0;
   if (panel == BoxPanel::ahs) {
     const double t = s - v_.y0;
     const double r2 = t * t + h_ * h_;
-    return k * (1.0 + x0 / std::sqrt(x0 * x0 + r2)) * t / r2;
+    return walters::detail::finite_result("Eq. (5.5)", "result of epsilon", k * (1.0 + x0 / std::sqrt(x0 * x0 + r2)) * t / r2);
   }
   const double e = panel == BoxPanel::asvs ? g_.l_y - v_.y0 : g_.l_y + v_.y0;
   const double t = s - v_.a0 + v_.z0;
   const double r2 = e * e + t * t;
-  return -k * (1.0 + x0 / std::sqrt(x0 * x0 + r2)) * t / r2;
+  return walters::detail::finite_result("Eq. (5.5)", "result of epsilon", -k * (1.0 + x0 / std::sqrt(x0 * x0 + r2)) * t / r2);
 }
 
 double BoxWingDownwash::chord(BoxPanel panel, double s) const {
+  check_panel("Eq. (5.9)", panel);
+  check::finite("Eq. (5.9)", "coordinate s", s);
   if (panel == BoxPanel::ahs) return g_.ahs_chord;
   const double lambda = g_.side_tip_chord / g_.side_root_chord;
-  return g_.side_root_chord * (1.0 + (lambda - 1.0) * s / g_.l_z);
+  return walters::detail::finite_result("Eq. (5.9)", "result of chord", g_.side_root_chord * (1.0 + (lambda - 1.0) * s / g_.l_z));
 }
 
 double BoxWingDownwash::lift_per_span(BoxPanel panel, double density, double speed,
@@ -133,16 +148,18 @@ double BoxWingDownwash::lift_per_span(BoxPanel panel, double density, double spe
   check::positive(eq, "speed V", speed);
   check::positive(eq, "lift-curve slope C_La", lift_slope);
   check::finite(eq, "angle of attack alpha", alpha);
-  return 0.5 * density * speed * speed * chord(panel, s) * lift_slope * (alpha + epsilon(panel, s));
+  return walters::detail::finite_result(eq, "lift per span", 0.5 * density * speed * speed * chord(panel, s) * lift_slope * (alpha + epsilon(panel, s)));
 }
 
 double BoxWingDownwash::moment_per_span(BoxPanel panel, double density, double speed,
                                         double lift_slope, double alpha, double s) const {
-  return s * lift_per_span(panel, density, speed, lift_slope, alpha, s);
+  return walters::detail::finite_result("Eq. (5.7)", "moment per span",
+                                        s * lift_per_span(panel, density, speed, lift_slope, alpha, s));
 }
 
 double BoxWingDownwash::moment_integral(BoxPanel panel) const {
   using boost::math::quadrature::gauss_kronrod;
+  check_panel("Eq. (5.8)", panel);
   if (panel == BoxPanel::ahs)
     return gauss_kronrod<double, 61>::integrate(
         [this](double y) { return y * epsilon(BoxPanel::ahs, y); }, -g_.l_y, g_.l_y, 15, 1e-13);
@@ -156,9 +173,10 @@ double BoxWingDownwash::moment(BoxPanel panel, double density, double speed, dou
   check::positive(eq, "density rho", density);
   check::positive(eq, "speed V", speed);
   check::positive(eq, "lift-curve slope C_La", lift_slope);
+  check_panel(eq, panel);
   const double q = 0.5 * density * speed * speed;
   const double c = panel == BoxPanel::ahs ? g_.ahs_chord : 1.0;
-  return q * c * lift_slope * moment_integral(panel);
+  return walters::detail::finite_result(eq, "moment", q * c * lift_slope * moment_integral(panel));
 }
 
 } // namespace walters::vortex

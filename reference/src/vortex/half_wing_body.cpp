@@ -1,5 +1,6 @@
 #include "walters/vortex/half_wing_body.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 #include "walters/vortex/line_vortices.hpp"
 
@@ -20,7 +21,7 @@ double check_abar(double abar) {
   if (!(abar > 1.0))
     throw domain_error(eq31, "vortex radius abar = a/R must be > 1 (vortex outside the body), got " +
                                  format_value(abar));
-  return abar;
+  return walters::detail::finite_result(eq31, "result of check_abar", abar);
 }
 
 // One image term, (1/d)(1 + x / sqrt(x^2 + d^2)), lengths in units of R.
@@ -63,14 +64,14 @@ double nondimensional_strength(double circulation, double radius, double speed) 
   check::finite(eq31, "circulation Gamma0", circulation);
   check::positive(eq31, "body radius R", radius);
   check::positive(eq31, "speed V", speed);
-  return circulation / (4.0 * std::numbers::pi * radius * speed);
+  return walters::detail::finite_result(eq31, "result of nondimensional_strength", circulation / (4.0 * std::numbers::pi * radius * speed));
 }
 
 double half_wing_theta_rate(double nu, double abar, double xbar) {
   check::finite(eq31, "strength nu", nu);
   check_abar(abar);
   check::finite(eq31, "station xbar", xbar);
-  return rate_unchecked(nu, abar, xbar);
+  return walters::detail::finite_result(eq31, "result of half_wing_theta_rate", rate_unchecked(nu, abar, xbar));
 }
 
 double half_wing_theta_closed_form(double nu, double abar, double theta0, double xbar0,
@@ -83,7 +84,7 @@ double half_wing_theta_closed_form(double nu, double abar, double theta0, double
   const double d1 = (abar * abar - 1.0) / abar, d2 = abar;
   const double bracket = (primitive(d1, xbar) - primitive(d1, xbar0)) -
                          (primitive(d2, xbar) - primitive(d2, xbar0));
-  return theta0 + nu / abar * bracket;
+  return walters::detail::finite_result(eq31, "result of half_wing_theta_closed_form", theta0 + nu / abar * bracket);
 }
 
 double half_wing_theta_adaptive(double nu, double abar, double theta0, double xbar0, double xbar,
@@ -105,7 +106,7 @@ double half_wing_theta_adaptive(double nu, double abar, double theta0, double xb
   };
   auto stepper = odeint::make_controlled(tolerance, tolerance, odeint::runge_kutta_dopri5<state>());
   odeint::integrate_adaptive(stepper, system, th, xbar0, xbar, (xbar - xbar0) / 100.0);
-  return th[0];
+  return walters::detail::finite_result(eq31, "result of half_wing_theta_adaptive", th[0]);
 }
 
 } // namespace walters::vortex

@@ -1,5 +1,6 @@
 #include "walters/vortex/vortex1.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 
 #include <boost/numeric/odeint.hpp>
@@ -99,6 +100,9 @@ std::string fortran_e15_5(double value) {
       mantissa *= 10.0;
     }
   }
+  if (exponent > 99 || exponent < -99)
+    throw domain_error(appendix, "value must have a decimal exponent within +-99 for E15.5, got " +
+                                     format_value(value));
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%s0.%05.0fE%c%02d", value < 0.0 ? "-" : "",
                 std::round(mantissa * 1e5), exponent < 0 ? '-' : '+', std::abs(exponent));
@@ -109,6 +113,13 @@ std::string fortran_e15_5(double value) {
 std::string vortex1_output_text(const Vortex1Result& result) {
   std::string text = std::string(9, ' ') + "x" + std::string(15, ' ') + "a" + std::string(13, ' ') +
                      "theta\n\n";
+  for (std::size_t i = 0; i < result.printed.size(); ++i) {
+    const Vortex1Row& row = result.printed[i];
+    const std::string at = "result.printed[" + std::to_string(i) + "]";
+    check::finite(appendix, at + ".xbar", row.xbar);
+    check::finite(appendix, at + ".abar", row.abar);
+    check::finite(appendix, at + ".theta", row.theta);
+  }
   for (const Vortex1Row& row : result.printed)
     text += fortran_e15_5(row.xbar) + " " + fortran_e15_5(row.abar) + " " +
             fortran_e15_5(row.theta) + "\n";

@@ -1,5 +1,6 @@
 #include "walters/vortex/vortex_pair.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 
 #include <cmath>
@@ -18,7 +19,7 @@ double semi_infinite_vortex_speed(double circulation, double distance, double x)
   check::finite(eq, "circulation Gamma", circulation);
   check::positive(eq, "distance d", distance);
   check::finite(eq, "station x", x);
-  return speed_unchecked(circulation, distance, x);
+  return walters::detail::finite_result(eq, "result of semi_infinite_vortex_speed", speed_unchecked(circulation, distance, x));
 }
 
 double pair_downwash(double circulation, double spacing, double x0) {
@@ -26,7 +27,7 @@ double pair_downwash(double circulation, double spacing, double x0) {
   check::finite(eq, "circulation Gamma0", circulation);
   check::positive(eq, "vortex spacing h", spacing);
   check::finite(eq, "station x0", x0);
-  return -speed_unchecked(circulation, spacing, x0);
+  return walters::detail::finite_result(eq, "result of pair_downwash", -speed_unchecked(circulation, spacing, x0));
 }
 
 double pair_descent_slope(double circulation, double spacing, double speed, double x) {
@@ -35,7 +36,7 @@ double pair_descent_slope(double circulation, double spacing, double speed, doub
   check::positive(eq, "vortex spacing h", spacing);
   check::positive(eq, "speed V", speed);
   check::finite(eq, "station x", x);
-  return -speed_unchecked(circulation, spacing, x) / speed;
+  return walters::detail::finite_result(eq, "result of pair_descent_slope", -speed_unchecked(circulation, spacing, x) / speed);
 }
 
 double pair_descent(double circulation, double spacing, double speed, double x) {
