@@ -47,6 +47,7 @@ CollocationSolution solve_collocation(const Eigen::MatrixXd& matrix, const Eigen
     out.least_squares = true;
     out.coefficients = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(matrix).solve(rhs);
   }
+  walters::detail::finite_result_entries(eq, "coefficient (the system overflows)", out.coefficients);
   return out;
 }
 

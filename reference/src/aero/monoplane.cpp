@@ -68,6 +68,7 @@ Eigen::MatrixXd monoplane_matrix(double aspect_ratio, double taper, int stations
       b(j, k) = (nk * mu + std::sin(p)) * std::sin(nk * p);
     }
   }
+  walters::detail::finite_result_entries(eq, "matrix entry B_jn (the inputs overflow it)", b);
   return b;
 }
 
@@ -80,6 +81,7 @@ Eigen::VectorXd monoplane_vector(double aspect_ratio, double taper, int stations
     const double p = phi[static_cast<std::size_t>(j)];
     c[j] = monoplane_mu(p, aspect_ratio, taper, m0) * std::sin(p);
   }
+  walters::detail::finite_result_entries(eq, "vector entry C_j (the inputs overflow it)", c);
   return c;
 }
 
@@ -121,8 +123,10 @@ double taper_integral(int n, double taper) {
   const auto f = [n, taper](double p) {
     return std::sin(p) * std::sin(n * p) * std::cos(p) / (1.0 + (taper - 1.0) * std::cos(p));
   };
-  return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(f, 0.0, std::numbers::pi / 2.0,
-                                                                       15, 1e-12);
+  return walters::detail::finite_result(
+      eq, "taper integral I_n",
+      boost::math::quadrature::gauss_kronrod<double, 61>::integrate(f, 0.0, std::numbers::pi / 2.0,
+                                                                    15, 1e-12));
 }
 
 double trapezoidal_wing_lift_location_as_printed(double taper, const CollocationSolution& solution,

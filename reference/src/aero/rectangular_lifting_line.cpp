@@ -20,6 +20,7 @@ Eigen::MatrixXd rectangular_wing_matrix(double aspect_ratio, int stations) {
       const double nk = n[static_cast<std::size_t>(k)];
       d(j, k) = (1.0 + nk * std::numbers::pi / (2.0 * aspect_ratio * std::sin(t))) * std::sin(nk * t);
     }
+  walters::detail::finite_result_entries(eq, "matrix entry D_jn (the inputs overflow it)", d);
   return d;
 }
 

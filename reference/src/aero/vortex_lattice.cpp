@@ -1,5 +1,6 @@
 #include "walters/aero/vortex_lattice.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 
 #include <cmath>
@@ -127,6 +128,10 @@ VortexLatticeResult vortex_lattice(const TrapezoidalPlanform& planform, int chor
   r.chordwise_centre = (moment_x / lift - x_le(y_cp)) / chord(y_cp);
   // Span loading c C_l / (c_mean C_L): 2 Gamma' / (c_mean C_L) with c_mean = S/s.
   r.strip_loading *= 2.0 / (area / s * r.lift_slope);
+  for (const double v : {r.lift_slope, r.spanwise_centre, r.chordwise_centre, r.aspect_ratio})
+    walters::detail::finite_result(vlm, "result (the planform overflows)", v);
+  walters::detail::finite_result_entries(vlm, "strip loading", r.strip_loading);
+  walters::detail::finite_result_entries(vlm, "strip position", r.strip_y);
   return r;
 }
 

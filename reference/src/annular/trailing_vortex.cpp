@@ -20,8 +20,10 @@ double trailing_vortex_strength(double a0) {
 double trailing_vortex_strength_by_quadrature(const TwistedWing& wing) {
   detail::check_wing("Eq. (3.61)", wing);
   auto f = [&](double t) { return circulation_derivative(wing, t); };
-  return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
-      f, -0.5 * std::numbers::pi, 0.5 * std::numbers::pi, 10, 1e-13);
+  return walters::detail::finite_result(
+      "Eq. (3.61)", "strength Gamma0",
+      boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+          f, -0.5 * std::numbers::pi, 0.5 * std::numbers::pi, 10, 1e-13));
 }
 
 double circulation_gradient_y(double a0, double radius, double y) {

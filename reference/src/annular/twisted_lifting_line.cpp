@@ -118,7 +118,7 @@ double circulation(const TwistedWing& wing, double theta_rad) {
   double s = 0.0;
   for (std::size_t n = 0; n < wing.a.size(); ++n)
     s += wing.a[n] * std::sin((2.0 * n + 1) * theta_rad) + wing.b[n] * std::cos(2.0 * n * theta_rad);
-  return s;
+  return walters::detail::finite_result("Eq. (3.52)", "circulation Gamma", s);
 }
 
 double circulation_derivative(const TwistedWing& wing, double theta_rad) {
@@ -128,7 +128,7 @@ double circulation_derivative(const TwistedWing& wing, double theta_rad) {
   for (std::size_t n = 0; n < wing.a.size(); ++n)
     s += (2.0 * n + 1) * wing.a[n] * std::cos((2.0 * n + 1) * theta_rad) -
          2.0 * n * wing.b[n] * std::sin(2.0 * n * theta_rad);
-  return s;
+  return walters::detail::finite_result("Eq. (3.53)", "dGamma/dtheta", s);
 }
 
 double induced_velocity(const TwistedWing& wing, double phi_rad) {
@@ -138,15 +138,17 @@ double induced_velocity(const TwistedWing& wing, double phi_rad) {
   for (std::size_t n = 0; n < wing.a.size(); ++n)
     s += (2.0 * n + 1) * wing.a[n] * std::sin((2.0 * n + 1) * phi_rad) +
          2.0 * n * wing.b[n] * std::cos(2.0 * n * phi_rad);
-  return s / (4.0 * wing.radius);
+  return walters::detail::finite_result("Eq. (3.54)", "induced velocity u_i", s / (4.0 * wing.radius));
 }
 
 double induced_velocity_by_quadrature(const TwistedWing& wing, double phi_rad) {
   detail::check_wing("Eq. (3.42)", wing);
   check::finite("Eq. (3.42)", "station phi", phi_rad);
   // cot((phi - theta)/2) = -cot((theta - phi)/2).
-  return -cot_kernel_principal_value([&](double t) { return circulation_derivative(wing, t); }, phi_rad) /
-         (8.0 * pi * wing.radius);
+  return walters::detail::finite_result(
+      "Eq. (3.42)", "induced velocity u_i",
+      -cot_kernel_principal_value([&](double t) { return circulation_derivative(wing, t); }, phi_rad) /
+          (8.0 * pi * wing.radius));
 }
 
 double lift_coefficient(const TwistedWing& wing) {

@@ -21,7 +21,7 @@ Eigen::MatrixXd bryson_q(const Eigen::MatrixXd& c, const Eigen::VectorXd& y_max)
     check::positive(ref, "y_max(" + std::to_string(k) + ")", y_max(k));
   const Eigen::VectorXd w = y_max.array().square().inverse();
   Eigen::MatrixXd q = c.transpose() * w.asDiagonal() * c;
-  return 0.5 * (q + q.transpose());
+  return detail::require_finite_result(ref, "Q = C' diag(1/y_max^2) C", 0.5 * (q + q.transpose()));
 }
 
 Eigen::MatrixXd bryson_r(const Eigen::VectorXd& u_max, double rho) {
@@ -30,7 +30,8 @@ Eigen::MatrixXd bryson_r(const Eigen::VectorXd& u_max, double rho) {
   check::positive(ref, "rho", rho);
   for (Eigen::Index j = 0; j < u_max.size(); ++j)
     check::positive(ref, "u_max(" + std::to_string(j) + ")", u_max(j));
-  return (rho * u_max.array().square().inverse()).matrix().asDiagonal();
+  const Eigen::MatrixXd r = (rho * u_max.array().square().inverse()).matrix().asDiagonal();
+  return detail::require_finite_result(ref, "R = rho diag(1/u_max^2)", r);
 }
 
 BrysonWeights bryson_weights(const Eigen::MatrixXd& c, const Eigen::VectorXd& y_max,

@@ -122,7 +122,8 @@ Eigen::MatrixXd care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   detail::check_care_problem(ref, a, b, q, r);
   detail::require_shape(ref, "K", k, a.rows(), a.rows());
   detail::require_finite(ref, "K", k);
-  return detail::residual_s(a, detail::riccati_s(b, r), q, k);
+  return detail::require_finite_result(ref, "residual R(K)",
+                                       detail::residual_s(a, detail::riccati_s(b, r), q, k));
 }
 
 double care_relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -131,7 +132,9 @@ double care_relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   detail::check_care_problem(ref, a, b, q, r);
   detail::require_shape(ref, "K", k, a.rows(), a.rows());
   detail::require_finite(ref, "K", k);
-  return detail::relative_residual_s(a, detail::riccati_s(b, r), detail::symmetric_part(q), k);
+  return detail::require_finite_result(
+      ref, "relative residual",
+      detail::relative_residual_s(a, detail::riccati_s(b, r), detail::symmetric_part(q), k));
 }
 
 CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,

@@ -33,7 +33,7 @@ double care_condition_estimate(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
     x = z / z.norm();
   }
   const double terms = q.norm() + 2.0 * a.norm() * kn + s.norm() * kn * kn;
-  return gain * terms / kn;
+  return detail::require_finite_result(ref, "condition estimate", gain * terms / kn);
 }
 
 } // namespace walters::control

@@ -31,7 +31,7 @@ double optimal_cost(const Eigen::MatrixXd& k, const Eigen::VectorXd& x0) {
                               std::to_string(x0.size()));
   detail::require_finite(ref, "K", k);
   detail::require_finite(ref, "x0", x0);
-  return x0.dot(k * x0);
+  return detail::require_finite_result(ref, "cost x0' K x0", x0.dot(k * x0));
 }
 
 } // namespace walters::control

@@ -38,7 +38,7 @@ Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& f, const Eigen::MatrixXd& 
   }
   Eigen::MatrixXd x = (u * y * u.adjoint()).real();
   if ((w - w.transpose()).norm() <= detail::symmetry_tol * w.norm()) x = detail::symmetric_part(x);
-  return x;
+  return detail::require_finite_result(ref, "solution X", x);
 }
 
 } // namespace walters::control

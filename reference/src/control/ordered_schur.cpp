@@ -85,6 +85,8 @@ OrderedSchur stable_ordered_schur(const Eigen::MatrixXd& m) {
     ++first_free;
   }
   for (std::size_t b = 0; b < first_free; ++b) out.stable += blocks[b].size;
+  detail::require_finite_result(ref, "Schur factor U", out.U);
+  detail::require_finite_result(ref, "Schur form T", out.T);
   return out;
 }
 

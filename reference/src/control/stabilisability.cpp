@@ -140,7 +140,9 @@ PbhResult pbh_controllability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   detail::require_pbh_tolerance(ref, "tol", tol.rank, tol.stability);
   const Eigen::Index n = a.rows();
   PbhResult result;
-  result.threshold = tol.rank * std::sqrt(a.squaredNorm() + b.squaredNorm());
+  result.threshold = detail::require_finite_result(
+      ref, "rank threshold tol.rank ||[A B]||_F",
+      tol.rank * std::sqrt(a.squaredNorm() + b.squaredNorm()));
   if (b.cols() > 0) {
     // sigma_min([X, B]) >= sigma_n(B): a B of full row rank well above the threshold passes
     // every mode at once. Otherwise B may be replaced by F = U_r Sigma_r (F F^T = B B^T up to

@@ -3,9 +3,11 @@
 // toolkit's exception for its condition, naming the thesis item given as `ref`.
 
 #include "walters/control/errors.hpp"
+#include "walters/error.hpp"
 
 #include <Eigen/Dense>
 
+#include <cmath>
 #include <complex>
 #include <string>
 #include <string_view>
@@ -39,6 +41,24 @@ void require_pbh_tolerance(std::string_view ref, std::string_view name, double r
 /// Checks of a full (A, B, Q, R) problem: shapes, finiteness, R SPD, Q symmetric.
 void check_care_problem(std::string_view ref, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r);
+
+/// A computed matrix must be finite: walters::domain_error `<ref>: <what> must be finite (the
+/// inputs overflow it), got a non-finite entry`.
+inline const Eigen::MatrixXd& require_finite_result(std::string_view ref, std::string_view what,
+                                                    const Eigen::MatrixXd& m) {
+  if (!m.allFinite())
+    throw walters::domain_error(ref, std::string(what) +
+                                         " must be finite (the inputs overflow it), got a "
+                                         "non-finite entry");
+  return m;
+}
+inline double require_finite_result(std::string_view ref, std::string_view what, double v) {
+  if (!std::isfinite(v))
+    throw walters::domain_error(ref, std::string(what) +
+                                         " must be finite (the inputs overflow it), got " +
+                                         walters::format_value(v));
+  return v;
+}
 
 /// (M + M^T)/2.
 inline Eigen::MatrixXd symmetric_part(const Eigen::MatrixXd& m) { return 0.5 * (m + m.transpose()); }

@@ -31,7 +31,8 @@ ForceMoment lumped_surface_contribution(const LumpedAeroModel& m, int surface, d
   const double force_share = horizontal ? n(alpha_z, col) : n(alpha_y, col);
   const double moment_share = horizontal ? n(alpha_p, col) : n(alpha_ya, col);
   const double k = q * m.area * m.lift_slope * alpha_rad;
-  return {k * force_share, k * (m.lever * moment_share + m.roll_lever * n(alpha_ro, col))};
+  return {walters::detail::finite_result(where, "force", k * force_share),
+          walters::detail::finite_result(where, "moment", k * (m.lever * moment_share + m.roll_lever * n(alpha_ro, col)))};
 }
 
 ForceMoment surface_contribution(double density, double speed, double area, double lift_slope,
@@ -48,7 +49,7 @@ ForceMoment surface_contribution(double density, double speed, double area, doub
   const double force = q * area * lift_slope * alpha_rad;
   const double moment =
       roll_sign == 0 ? force * pitch_lever : 0.5 * force * (pitch_lever + roll_sign * roll_lever);
-  return {force, moment};
+  return {walters::detail::finite_result(where, "force", force), walters::detail::finite_result(where, "moment", moment)};
 }
 
 } // namespace walters::maglev

@@ -160,12 +160,14 @@ double BoxWingDownwash::moment_per_span(BoxPanel panel, double density, double s
 double BoxWingDownwash::moment_integral(BoxPanel panel) const {
   using boost::math::quadrature::gauss_kronrod;
   check_panel("Eq. (5.8)", panel);
-  if (panel == BoxPanel::ahs)
-    return gauss_kronrod<double, 61>::integrate(
-        [this](double y) { return y * epsilon(BoxPanel::ahs, y); }, -g_.l_y, g_.l_y, 15, 1e-13);
-  return gauss_kronrod<double, 61>::integrate(
-      [this, panel](double z) { return z * chord(panel, z) * epsilon(panel, z); }, 0.0, g_.l_z, 15,
-      1e-13);
+  const double integral =
+      panel == BoxPanel::ahs
+          ? gauss_kronrod<double, 61>::integrate(
+                [this](double y) { return y * epsilon(BoxPanel::ahs, y); }, -g_.l_y, g_.l_y, 15, 1e-13)
+          : gauss_kronrod<double, 61>::integrate(
+                [this, panel](double z) { return z * chord(panel, z) * epsilon(panel, z); }, 0.0,
+                g_.l_z, 15, 1e-13);
+  return walters::detail::finite_result("Eq. (5.8)", "moment integral", integral);
 }
 
 double BoxWingDownwash::moment(BoxPanel panel, double density, double speed, double lift_slope) const {

@@ -1,5 +1,6 @@
 #include "walters/vortex/full_wing_body.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 #include "walters/vortex/line_vortices.hpp"
 
@@ -35,7 +36,11 @@ FullWingDistances full_wing_distances(double abar, double theta) {
   const double d1 = (abar * abar - 1.0) / abar;
   const double c = std::cos(theta);
   const double d2 = std::sqrt(d1 * d1 + 4.0 * c * c);
-  return {d1, d2, 2.0 * abar * c, d1 / d2 * std::sin(theta), (abar + 1.0 / abar) * c / d2};
+  const FullWingDistances out{d1, d2, 2.0 * abar * c, d1 / d2 * std::sin(theta),
+                              (abar + 1.0 / abar) * c / d2};
+  for (const double v : {out.d1, out.d2, out.d3, out.sin_phi, out.cos_phi})
+    walters::detail::finite_result("Eq. (3.32)", "distance (abar overflows)", v);
+  return out;
 }
 
 PathRates full_wing_rates_printed(double nu, double abar, double theta, double xbar) {
@@ -50,6 +55,7 @@ PathRates full_wing_rates_printed(double nu, double abar, double theta, double x
   r.dy = -u1 * std::sin(theta) + u2 * g.sin_phi;
   r.dabar = -u2 * std::sin(theta - phi) + u3 * std::sin(theta);
   r.dtheta = (u1 - u2 * std::cos(theta - phi) + u3 * std::cos(theta)) / abar;
+  for (const double v : {r.dabar, r.dtheta, r.dy, r.dz}) walters::detail::finite_result(eq33, "rate", v);
   return r;
 }
 
@@ -65,7 +71,9 @@ PathRates full_wing_rates(double nu, double abar, double theta, double xbar) {
   const auto other = circle_images(port, 1.0);
   const std::array<LineVortex, 5> inducing{port, own[0], own[1], other[0], other[1]};
   const CrossflowVelocity u = induced_velocity(inducing, starboard.y, starboard.z, xbar);
-  return {u.v * c + u.w * s, (-u.v * s + u.w * c) / abar, u.v, u.w};
+  const PathRates r{u.v * c + u.w * s, (-u.v * s + u.w * c) / abar, u.v, u.w};
+  for (const double v : {r.dabar, r.dtheta, r.dy, r.dz}) walters::detail::finite_result(eq33, "rate", v);
+  return r;
 }
 
 PolarPosition full_wing_path(double nu, PolarPosition start, double xbar0, double xbar,
@@ -88,7 +96,7 @@ PolarPosition full_wing_path(double nu, PolarPosition start, double xbar0, doubl
   };
   auto stepper = odeint::make_controlled(tolerance, tolerance, odeint::runge_kutta_dopri5<state>());
   odeint::integrate_adaptive(stepper, system, s, xbar0, xbar, (xbar - xbar0) / 100.0);
-  return {s[0], s[1]};
+  return {walters::detail::finite_result(eq33, "final abar", s[0]), walters::detail::finite_result(eq33, "final theta", s[1])};
 }
 
 } // namespace walters::vortex

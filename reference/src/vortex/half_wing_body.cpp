@@ -21,7 +21,7 @@ double check_abar(double abar) {
   if (!(abar > 1.0))
     throw domain_error(eq31, "vortex radius abar = a/R must be > 1 (vortex outside the body), got " +
                                  format_value(abar));
-  return walters::detail::finite_result(eq31, "result of check_abar", abar);
+  return abar;
 }
 
 // One image term, (1/d)(1 + x / sqrt(x^2 + d^2)), lengths in units of R.
@@ -47,7 +47,8 @@ ImageSpeeds half_wing_image_speeds(double circulation, double radius, double a, 
                                " (vortex outside the body), got " + format_value(a));
   const double d1 = (a * a - radius * radius) / a;
   const double k = circulation / (4.0 * std::numbers::pi);
-  return {k / d1 * (1.0 + x / std::hypot(x, d1)), k / a * (1.0 + x / std::hypot(x, a))};
+  return {walters::detail::finite_result(eq, "speed u1", k / d1 * (1.0 + x / std::hypot(x, d1))),
+          walters::detail::finite_result(eq, "speed u2", k / a * (1.0 + x / std::hypot(x, a)))};
 }
 
 HalfWingSlopes half_wing_slopes(double circulation, double radius, double speed, double a,
@@ -57,7 +58,9 @@ HalfWingSlopes half_wing_slopes(double circulation, double radius, double speed,
   check::finite(eq, "angle theta", theta);
   const ImageSpeeds u = half_wing_image_speeds(circulation, radius, a, x);
   const double du = u.u1 - u.u2;
-  return {du * std::cos(theta) / speed, -du * std::sin(theta) / speed, 0.0, du / (a * speed)};
+  return {walters::detail::finite_result(eq, "slope dy/dx", du * std::cos(theta) / speed),
+          walters::detail::finite_result(eq, "slope dz/dx", -du * std::sin(theta) / speed), 0.0,
+          walters::detail::finite_result(eq, "rate dtheta/dx", du / (a * speed))};
 }
 
 double nondimensional_strength(double circulation, double radius, double speed) {

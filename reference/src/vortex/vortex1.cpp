@@ -81,7 +81,14 @@ Vortex1Result run_vortex1(const Vortex1Input& in, Vortex1Arithmetic arithmetic) 
   if (in.n > 299)
     throw domain_error(appendix, "step count n must be at most 299 (arrays of 300), got " +
                                      std::to_string(in.n));
-  return arithmetic == Vortex1Arithmetic::single_precision ? run<float>(in) : run<double>(in);
+  const Vortex1Result out =
+      arithmetic == Vortex1Arithmetic::single_precision ? run<float>(in) : run<double>(in);
+  walters::detail::finite_result(appendix, "nu (the inputs overflow it)", out.nu);
+  walters::detail::finite_result(appendix, "step (the inputs overflow it)", out.step);
+  for (const Vortex1Row& row : out.computed)
+    for (const double v : {row.xbar, row.abar, row.theta})
+      walters::detail::finite_result(appendix, "table entry (the run overflows)", v);
+  return out;
 }
 
 std::string fortran_e15_5(double value) {
