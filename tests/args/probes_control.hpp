@@ -81,7 +81,7 @@ inline Table control_table() {
       {"walters::control::lqr", "Section 3.3.3 LQR", {"Q must have its smallest eigenvalue", "got -1"}, [=] { (void)ct::lqr(p.A, p.B, -p.Q, p.R); }, K::control},
       {"walters::control::lqr", "Section 3.3.3 LQR", {"B(1,0)", "got nan"}, [=] { (void)ct::lqr(p.A, with_nan(p.B, 1, 0), p.Q, p.R); }, K::non_finite},
       {"walters::control::optimal_cost", "Eq. (3.92)", {"x0", "got 3"}, [=] { (void)ct::optimal_cost(k, VectorXd::Ones(3)); }, K::dimension},
-      {"walters::control::optimal_cost", "Eq. (3.92)", {"x0(1)", "got nan"}, [=] { (void)ct::optimal_cost(k, VectorXd::Constant(2, nan)); }, K::non_finite},
+      {"walters::control::optimal_cost", "Eq. (3.92)", {"x0(0)", "got nan"}, [=] { (void)ct::optimal_cost(k, VectorXd::Constant(2, nan)); }, K::non_finite},
       {"walters::control::lqr_margins", "Section 3.3.3 LQR margins", {"G must be 1x2", "got 2x1"}, [=] { (void)ct::lqr_margins(p.A, p.B, g.transpose(), p.R); }, K::dimension},
       {"walters::control::lqr_margins", "Section 3.3.3 LQR margins", {"omega must", "got"}, [=] { (void)ct::lqr_margins(p.A, p.B, g, p.R, VectorXd::Ones(1)); }},
       {"walters::control::lqr_margins", "Section 3.3.3 LQR margins", {"omega must be increasing", "got 1 after 2"}, [=] { (void)ct::lqr_margins(p.A, p.B, g, p.R, (VectorXd(3) << 0.5, 2.0, 1.0).finished()); }},

@@ -367,6 +367,41 @@ BOOST_AUTO_TEST_CASE(every_public_function_has_probe_and_fuzz) {
                                       << " functions (" << exempt.size() << " exempt)");
 }
 
+// Valid edge cases must stay accepted (and give the analytic value where one is known).
+BOOST_AUTO_TEST_CASE(valid_edge_cases_are_accepted) {
+  namespace ae = walters::aero;
+  namespace an = walters::annular;
+  namespace ct = walters::control;
+  namespace vx = walters::vortex;
+  const double pi = std::numbers::pi;
+  // Slender-wing limit of Eq. (3.1): C_La -> pi AR / 2 as AR -> 0 (analytic).
+  BOOST_TEST(ae::lift_curve_slope(1e-8) == pi * 1e-8 / 2.0, boost::test_tools::tolerance(1e-6));
+  // V = 0 and alpha = 0 give zero lift exactly (Eqs. 3.2, 3.37).
+  BOOST_TEST(ae::lift(1.2, 0.0, 2.0, 2.4, 0.1) == 0.0);
+  BOOST_TEST(an::strip_lift(1.2, 10.0, 1.0, 0.5, 0.0) == 0.0);
+  BOOST_TEST(an::circulation_amplitude(0.0, 1.0, 0.5, 0.1) == 0.0);
+  // 1x1 CARE: a k + k a + q - k^2 = 0 with b = r = 1 gives k = a + sqrt(a^2 + q) (analytic).
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Constant(1, 1, 0.5), one = Eigen::MatrixXd::Ones(1, 1);
+  BOOST_TEST(ct::solve_care(a, one, 2.0 * one, one).K(0, 0) == 0.5 + std::sqrt(2.25),
+             boost::test_tools::tolerance(1e-12));
+  // Q = 0 with a stable A: K = 0 is the stabilising solution (analytic).
+  BOOST_TEST(std::abs(ct::solve_care(-a, one, 0.0 * one, one, [] { ct::CareOptions o; o.require_detectable = false; return o; }()).K(0, 0)) < 1e-14);
+  // Delta wing (tip chord 0) in the vortex lattice: accepted, slope positive and finite.
+  const auto delta = ae::vortex_lattice({1.0, 0.0, 1.0, 1.0}, 2, 4);
+  BOOST_TEST(std::isfinite(delta.lift_slope));
+  BOOST_TEST(delta.lift_slope > 0.0);
+  // An untwisted wing solved with one term; its C_L is the lifting-line value (Eq. 3.59).
+  const auto w = an::solve_twisted_wing(10.0, 1.0, 0.5, 0.1, [](double) { return 0.0; }, 1);
+  BOOST_TEST(an::lift_coefficient(w) == an::lifting_line_lift_coefficient(an::aspect_ratio(1.0, 0.5), 0.1),
+             boost::test_tools::tolerance(1e-10));
+  BOOST_TEST(an::section_condition_residual(w, 0.1, [](double) { return 0.0; }) < 1e-10);
+  // A vortex pair at x = 0 and a zero circulation.
+  BOOST_TEST(vx::pair_downwash(0.0, 1.0, 0.0) == 0.0);
+  BOOST_TEST(vx::fortran_e15_5(0.0) == "    0.00000E+00");
+  // Step response of length zero: one sample.
+  BOOST_TEST(ct::step_response(-one, one, one, 0.0 * one, 0, 0.0, 0.1).t.size() == 1);
+}
+
 BOOST_AUTO_TEST_SUITE(fuzz)
 BOOST_AUTO_TEST_CASE(core) { run_fuzz("core"); }
 BOOST_AUTO_TEST_CASE(aero) { run_fuzz("aero"); }

@@ -74,7 +74,8 @@ FlapIntegrals flap_integrals_closed_form(double k1, double k2) {
 FlapIntegrals flap_integrals_as_printed(double k1, double k2) {
   check::in_open(eq36, "flap-chord ratio k1 = c_f/c_r", k1, 0.0, 1.0);
   check::finite(eq36, "taper parameter k2", k2);
-  if (k2 == 0.0) throw domain_error(eq36, "the printed closed forms need k2 != 0, got 0");
+  if (k2 == 0.0)
+    throw domain_error(eq36, "taper parameter k2 must be != 0 for the printed closed forms, got 0");
   const auto w = [k1, k2](double eta) { return std::sqrt(k1 * (1.0 - k1) - k1 * k2 * eta); };
   const auto f1 = [k1, k2, &w](double eta) { return w(eta) / k2 - k1 / k2 * std::atan(w(eta) / (k1 * k2)); };
   const auto g = [](double x) { return std::asin(x) / (x * x) + std::sqrt(1.0 - x * x) / (2.0 * x); };

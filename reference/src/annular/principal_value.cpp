@@ -19,7 +19,7 @@ double checked(const std::function<double(double)>& f, double x) {
   if (!std::isfinite(v))
     throw domain_error("Appendix A", "integrand f must be finite, got f(" + format_value(x) +
                                          ") = " + format_value(v));
-  return walters::detail::finite_result("Appendix A", "result of checked", v);
+  return v;
 }
 } // namespace
 
@@ -34,9 +34,10 @@ double cot_kernel_principal_value(const std::function<double(double)>& f, double
   // that norm is pure round-off and the bisection never stops. Adding sin x (integral 2)
   // gives the tolerance an absolute floor of about 2e-13.
   auto h = [&](double x) { return g(x) + std::sin(x); };
-  return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(h, 0.0, std::numbers::pi,
+  return walters::detail::finite_result("Appendix A", "principal value",
+                                        boost::math::quadrature::gauss_kronrod<double, 61>::integrate(h, 0.0, std::numbers::pi,
                                                                         15, 1e-13) -
-         2.0;
+         2.0);
 }
 
 double cot_kernel_principal_value_subtracted(const std::function<double(double)>& f,
@@ -56,7 +57,8 @@ double cot_kernel_principal_value_subtracted(const std::function<double(double)>
   double sum = 0.0;
   if (p > 0.0) sum += ts.integrate(g, 0.0, p, 1e-10);
   sum += ts.integrate(g, p, two_pi, 1e-10);
-  return sum; // + f(phi) * PV int cot((theta - phi)/2) dtheta, which is 0 over a period
+  // + f(phi) * PV int cot((theta - phi)/2) dtheta, which is 0 over a period
+  return walters::detail::finite_result("Appendix A", "principal value", sum);
 }
 
 double cosine_cot_integral(int n, double phi_rad) {

@@ -1,5 +1,6 @@
 #include "walters/annular/vortex_ring_lattice.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 
 #include <Eigen/Dense>
@@ -114,7 +115,10 @@ RingLatticeSolution solve_vortex_ring_lattice(double aspect_ratio, int chordwise
     drag -= 0.5 * g[j] * edge.norm() * v.dot(lift_dir);
   }
   const double cdi = drag / q_s;  // per alpha^2
-  return {nx, nt, cla, force.y() / force.z(), cdi / (cla * cla)};
+  const RingLatticeSolution out{nx, nt, cla, force.y() / force.z(), cdi / (cla * cla)};
+  for (const double v : {out.lift_curve_slope, out.side_to_lift_ratio, out.induced_drag_factor})
+    walters::detail::finite_result(where, "result (the lattice is singular)", v);
+  return out;
 }
 
 } // namespace walters::annular

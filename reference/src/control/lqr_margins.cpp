@@ -62,7 +62,9 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
   detail::require_finite(ref, "omega", omega);
   detail::require_r_spd(ref, r);
   if (omega.size() < 2 || !(omega(0) > 0.0))
-    throw walters::domain_error(ref, "omega must have >= 2 positive increasing entries");
+    throw walters::domain_error(ref, "omega must have >= 2 positive increasing entries, got " +
+                                         std::to_string(omega.size()) + " entries" +
+                                         (omega.size() ? ", the first " + format_value(omega(0)) : ""));
   for (Eigen::Index k = 1; k < omega.size(); ++k)
     if (!(omega(k) > omega(k - 1)))
       throw walters::domain_error(ref, "omega must be increasing, got " + format_value(omega(k)) +
