@@ -2,9 +2,19 @@
 /// \file
 /// \brief Exceptions and argument checks shared by every thesis function.
 ///
-/// Every public function checks its arguments before computing. A violation throws
-/// walters::domain_error whose message names the thesis equation, the argument and the
-/// offending value, e.g. `Eq. (3.1): AR must be finite and > 0, got -1`.
+/// The argument-check guarantee of the whole library: every public function checks every
+/// input before computing — scalars, the shape and every entry of vectors and matrices, struct
+/// fields one by one, option structs, signs and enumerations, and the precondition of objects
+/// that must come from a solver (a walters::annular::TwistedWing from solve_twisted_wing()).
+/// A bad input throws an exception derived from std::exception whose message reads
+/// `<thesis reference>: <input as the caller names it> must be <rule>, got <value>`, e.g.
+/// `Eq. (3.1): aspect ratio AR must be finite and > 0, got -1` or
+/// `Eq. (3.65)-(3.68): state x.theta must be finite, got nan`: walters::domain_error, or for
+/// the matrices of the control toolkit a walters::control::control_error
+/// (`Section 3.3.3 CARE: non-finite entry: A(0,1) must be finite, got nan`). No function
+/// reads or writes out of bounds, and none returns NaN or an infinity: finite inputs whose
+/// result would overflow are rejected the same way (`... must be finite (the inputs overflow
+/// it), got inf`). The battery in tests/args/ checks this for every declared function.
 
 #include <stdexcept>
 #include <string>

@@ -25,6 +25,8 @@ namespace walters::annular {
 /// \thesiseq{3.61}
 ///
 /// \param wing solved wing. \return \f$\Gamma_0\f$.
+/// \throws walters::domain_error naming Eq. (3.61) if the wing was not solved (see
+///         walters::annular::lift_coefficient(const TwistedWing&)).
 [[nodiscard]] double trailing_vortex_strength_by_quadrature(const TwistedWing& wing);
 
 /// Spanwise gradient of the untwisted-wing circulation on the upper half of the ring,
@@ -54,7 +56,7 @@ namespace walters::annular {
 /// \thesiseq{3.62}
 ///
 /// \param wing solved wing. \return \f$b_a/r\f$.
-/// \throws walters::domain_error naming Eq. (3.62) if the wing sheds no net vorticity
+/// \throws walters::domain_error naming Eq. (3.62) if the wing was not solved or sheds no net vorticity
 ///         from the half ring (denominator zero).
 [[nodiscard]] double trailing_vortex_position_ratio_by_quadrature(const TwistedWing& wing);
 

@@ -80,7 +80,8 @@ void check_twist_symmetry(const std::function<double(double)>& twist);
 ///
 /// \param wing solved wing. \param theta_rad polar angle, finite.
 /// \return \f$\Gamma(\theta)\f$.
-/// \throws walters::domain_error naming Eq. (3.52) if theta is not finite.
+/// \throws walters::domain_error naming Eq. (3.52) if theta is not finite or the wing was not
+///         solved (as lift_coefficient()).
 [[nodiscard]] double circulation(const TwistedWing& wing, double theta_rad);
 
 /// Derivative of (3.52), \f$d\Gamma/d\theta = \sum_{n\ge0}(2n+1)A_n\cos(2n+1)\theta -
@@ -129,6 +130,9 @@ void check_twist_symmetry(const std::function<double(double)>& twist);
 /// \thesiseq{3.59}
 ///
 /// \param wing solved wing. \return \f$C_L\f$.
+/// \throws walters::domain_error naming Eq. (3.59) if `wing` was not solved by solve_twisted_wing()
+///         (speed, radius, chord or m0 not finite and > 0, no coefficients, unequal series or a
+///         non-finite coefficient) or the result overflows.
 [[nodiscard]] double lift_coefficient(const TwistedWing& wing);
 
 /// \f$C_L\f$ by Gauss–Kronrod quadrature of \f$L=\int_0^{2\pi}\rho V_\infty\Gamma r\sin\theta\,d\theta\f$.
@@ -136,6 +140,9 @@ void check_twist_symmetry(const std::function<double(double)>& twist);
 /// \thesiseq{3.59}
 ///
 /// \param wing solved wing. \return \f$C_L\f$.
+/// \throws walters::domain_error naming Eq. (3.59) if `wing` was not solved by solve_twisted_wing()
+///         (speed, radius, chord or m0 not finite and > 0, no coefficients, unequal series or a
+///         non-finite coefficient) or the result overflows.
 [[nodiscard]] double lift_coefficient_by_quadrature(const TwistedWing& wing);
 
 /// Induced-drag coefficient on \f$S=2rc\f$ from the series,
@@ -144,6 +151,9 @@ void check_twist_symmetry(const std::function<double(double)>& twist);
 /// \thesiseq{3.60}
 ///
 /// \param wing solved wing. \return \f$C_{D_i}\f$.
+/// \throws walters::domain_error naming Eq. (3.60) if `wing` was not solved by solve_twisted_wing()
+///         (speed, radius, chord or m0 not finite and > 0, no coefficients, unequal series or a
+///         non-finite coefficient) or the result overflows.
 [[nodiscard]] double induced_drag_coefficient(const TwistedWing& wing);
 
 /// \f$C_{D_i}\f$ by quadrature of \f$D_i=\int_0^{2\pi}\rho u_i\Gamma r\,d\theta\f$.
@@ -151,6 +161,9 @@ void check_twist_symmetry(const std::function<double(double)>& twist);
 /// \thesiseq{3.60}
 ///
 /// \param wing solved wing. \return \f$C_{D_i}\f$.
+/// \throws walters::domain_error naming Eq. (3.60) if `wing` was not solved by solve_twisted_wing()
+///         (speed, radius, chord or m0 not finite and > 0, no coefficients, unequal series or a
+///         non-finite coefficient) or the result overflows.
 [[nodiscard]] double induced_drag_coefficient_by_quadrature(const TwistedWing& wing);
 
 /// Largest residual of the section condition
@@ -161,6 +174,8 @@ void check_twist_symmetry(const std::function<double(double)>& twist);
 ///
 /// \param wing solved wing. \param alpha_rad, twist as given to solve_twisted_wing().
 /// \return the residual as an angle in radians.
+/// \throws walters::domain_error naming Eq. (3.57) for an unsolved wing (as lift_coefficient()),
+///         a non-finite alpha, an empty or non-finite twist or a non-finite residual.
 [[nodiscard]] double section_condition_residual(const TwistedWing& wing, double alpha_rad,
                                                 const std::function<double(double)>& twist);
 

@@ -49,7 +49,8 @@ struct PbhResult {
 ///        (stabilisability) instead of all modes (controllability).
 /// \param tol tolerances.
 /// \return the modes that failed and the threshold used.
-/// \throws dimension_error on mismatched shapes, non_finite_error on NaN/Inf entries.
+/// \throws dimension_error on mismatched shapes, non_finite_error on NaN/Inf entries,
+///         walters::domain_error when `tol.rank` or `tol.stability` is not finite and >= 0.
 [[nodiscard]] PbhResult pbh_controllability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                             bool only_unstable, const PbhTolerance& tol = {});
 

@@ -112,7 +112,8 @@ struct PitchBending {
 ///
 /// \param pitch_inertia \f$B>0\f$. \param aft_inertia \f$B_A>0\f$. \param body_moment \f$M_A+M_M\f$.
 /// \param aft_moment \f$M_{aft}\f$. \param track_pitch_accel \f$\dot q_0\f$. \param sigma \f$\pm1\f$.
-/// \return the accelerations. \throws walters::domain_error naming Eq. (3.90) on bad input or a singular system.
+/// \return the accelerations. \throws walters::domain_error naming Eq. (3.90) on bad input
+///         (σ other than ±1) or a singular system.
 [[nodiscard]] PitchBending solve_pitch_bending(double pitch_inertia, double aft_inertia,
                                                double body_moment, double aft_moment,
                                                double track_pitch_accel, double sigma);

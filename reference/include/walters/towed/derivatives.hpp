@@ -188,6 +188,8 @@ struct TowedAerodynamics {
 ///
 /// \param d derivatives. \param x perturbation state. \param eta, xi control deflections, rad.
 /// \return the loads (N, N m).
+/// \throws walters::domain_error naming Section 3.3.1 for a non-finite derivative (`d.M_q`),
+///         state entry (`x.theta`) or control, or loads that overflow.
 [[nodiscard]] Loads perturbation_loads(const StabilityDerivatives& d, const State& x, double eta,
                                        double xi);
 

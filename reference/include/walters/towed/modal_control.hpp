@@ -88,7 +88,8 @@ struct ModalDesign {
 /// \param A system matrix (open or closed loop, 6×6). \param L gust column.
 /// \param omega frequencies, rad/s.
 /// \return the complex response at each frequency.
-/// \throws walters::control errors on a frequency at an eigenvalue of A.
+/// \throws walters::domain_error naming Figure 5-18 unless A is 6×6, L has 6 entries and all
+///         are finite; walters::control errors on a frequency at an eigenvalue of A.
 [[nodiscard]] Eigen::VectorXcd gust_to_w_response(const Eigen::MatrixXd& A,
                                                   const Eigen::VectorXd& L,
                                                   const Eigen::VectorXd& omega);
@@ -113,7 +114,8 @@ struct FlexibleMode {
 ///
 /// \param A system matrix (6×6). \param L gust column. \param maxima state scales.
 /// \return the mode.
-/// \throws walters::domain_error if no pair can be formed.
+/// \throws walters::domain_error if A is not 6×6, L has not 6 entries, an entry or a state
+///         maximum is not finite and > 0, or no pair can be formed.
 [[nodiscard]] FlexibleMode flexible_mode(const Eigen::MatrixXd& A, const Eigen::VectorXd& L,
                                          const BrysonMaxima& maxima);
 
