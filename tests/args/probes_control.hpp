@@ -69,7 +69,7 @@ inline Table control_table() {
       {"walters::control::solve_care_newton_kleinman", "Section 3.3.3 CARE (Newton-Kleinman)", {"max_iterations", "got -1"}, [=] { (void)ct::solve_care_newton_kleinman(p.A, p.B, p.Q, p.R, g, -1); }},
       {"walters::control::care_condition_estimate", "Section 3.3.3 CARE condition", {"iterations", "got 0"}, [=] { (void)ct::care_condition_estimate(p.A, p.B, p.Q, p.R, k, 0); }},
       {"walters::control::care_condition_estimate", "Section 3.3.3 CARE condition", {"K must be non-zero", "got"}, [=] { (void)ct::care_condition_estimate(p.A, p.B, p.Q, p.R, MatrixXd::Zero(2, 2)); }},
-      {"walters::control::FrequencyResponse::magnitude_db", "Section 3.3.3 frequency response", {"index out", "must be", "got (1, 0)"}, [=] { (void)fr.magnitude_db(1, 0); }, K::dimension},
+      {"walters::control::FrequencyResponse::magnitude_db", "Section 3.3.3 frequency response", {"index out of range", "must index", "got (1, 0)"}, [=] { (void)fr.magnitude_db(1, 0); }, K::dimension},
       {"walters::control::FrequencyResponse::phase_deg", "Section 3.3.3 frequency response", {"index", "got (0, -1)"}, [=] { (void)fr.phase_deg(0, -1); }, K::dimension},
       {"walters::control::frequency_response", "Section 3.3.3 frequency response", {"C(0,0)", "got nan"}, [=] { (void)ct::frequency_response(p.A, p.B, with_nan(p.C, 0, 0), p.D, omega); }, K::non_finite},
       {"walters::control::frequency_response", "Section 3.3.3 frequency response", {"C must have 2 columns", "got 1x3"}, [=] { (void)ct::frequency_response(p.A, p.B, MatrixXd::Ones(1, 3), p.D, omega); }, K::dimension},
@@ -125,7 +125,11 @@ inline Table control_table() {
       {"walters::control::frequency_response", [=](Fuzz& f, Result& r) {
          const auto out = ct::frequency_response(f.m(p.A - p.B * g), f.m(p.B), f.m(p.C), f.m(p.D), f.v(omega));
          r(out.omega); for (const auto& v : out.values) r(v); }, 40},
-      {"walters::control::magnitude_db", [](Fuzz& f, Result& r) { r(ct::magnitude_db({f.d(1.0), f.d(1.0)})); }},
+      {"walters::control::magnitude_db", [](Fuzz& f, Result& r) {
+         // The one documented infinity of the library: an exact zero is -inf dB.
+         const std::complex<double> z{f.d(1.0), f.d(1.0)};
+         const double db = ct::magnitude_db(z);
+         if (z != 0.0) r(db); }},
       {"walters::control::phase_deg", [](Fuzz& f, Result& r) { r(ct::phase_deg({f.d(1.0), f.d(1.0)})); }},
       {"walters::control::logspace_omega", [](Fuzz& f, Result& r) { r(ct::logspace_omega(f.d(0.1), f.d(10.0), std::min(f.i(20), 50))); }},
       {"walters::control::lqr", [=](Fuzz& f, Result& r) { const auto l = ct::lqr(f.m(p.A), f.m(p.B), f.m(p.Q), f.m(p.R)); r(l.K), r(l.G), r(l.closed_loop_poles), r(l.relative_residual); }, 40},

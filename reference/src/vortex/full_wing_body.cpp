@@ -83,7 +83,9 @@ PolarPosition full_wing_path(double nu, PolarPosition start, double xbar0, doubl
   check_state(eq33, start.abar, start.theta);
   check::finite(eq33, "start xbar0", xbar0);
   check::finite(eq33, "station xbar", xbar);
-  check::positive(eq33, "tolerance", tolerance);
+  // Below ~1e-15 (relative) the adaptive stepper cannot meet the target and never finishes.
+  if (!(tolerance >= 1e-15 && tolerance < 1.0))
+    throw domain_error(eq33, "tolerance must be in [1e-15, 1), got " + format_value(tolerance));
   if (!(xbar > xbar0))
     throw domain_error(eq33, "end station xbar must exceed the start " + format_value(xbar0) +
                                  ", got " + format_value(xbar));

@@ -98,7 +98,9 @@ double half_wing_theta_adaptive(double nu, double abar, double theta0, double xb
   check::finite(eq31, "initial angle theta0", theta0);
   check::finite(eq31, "start xbar0", xbar0);
   check::finite(eq31, "station xbar", xbar);
-  check::positive(eq31, "tolerance", tolerance);
+  // Below ~1e-15 (relative) the adaptive stepper cannot meet the target and never finishes.
+  if (!(tolerance >= 1e-15 && tolerance < 1.0))
+    throw domain_error(eq31, "tolerance must be in [1e-15, 1), got " + format_value(tolerance));
   if (!(xbar > xbar0))
     throw domain_error(eq31, "end station xbar must exceed the start " + format_value(xbar0) +
                                  ", got " + format_value(xbar));

@@ -45,8 +45,9 @@ double pair_descent(double circulation, double spacing, double speed, double x) 
   check::positive(eq, "vortex spacing h", spacing);
   check::positive(eq, "speed V", speed);
   check::finite(eq, "station x", x);
-  return -circulation / (4.0 * std::numbers::pi * spacing * speed) *
-         ((x - spacing) + std::hypot(x, spacing));
+  return walters::detail::finite_result(eq, "descent z",
+                                        -circulation / (4.0 * std::numbers::pi * spacing * speed) *
+                                            ((x - spacing) + std::hypot(x, spacing)));
 }
 
 } // namespace walters::vortex
