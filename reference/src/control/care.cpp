@@ -141,7 +141,8 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                         const Eigen::MatrixXd& q_in, const Eigen::MatrixXd& r,
                         const CareOptions& options) {
   detail::check_care_problem(ref, a, b, q_in, r);
-  check::positive(ref, "options.residual_tolerance", options.residual_tolerance);
+  // 0 is a valid (unreachable) target: solve_care() then raises convergence_error.
+  check::non_negative(ref, "options.residual_tolerance", options.residual_tolerance);
   check::non_negative(ref, "options.axis_tolerance", options.axis_tolerance);
   check::at_least(ref, "options.max_newton_steps", options.max_newton_steps, 0);
   detail::require_pbh_tolerance(ref, "options.pbh", options.pbh.rank, options.pbh.stability);

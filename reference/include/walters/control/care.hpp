@@ -101,7 +101,7 @@ struct CareSolution {
 ///         imaginary_axis_error (Hamiltonian eigenvalues on the axis), convergence_error (the
 ///         stable subspace is not a graph, the residual stays above the tolerance, or
 ///         \f$A - BR^{-1}B^TK\f$ is not Hurwitz); walters::domain_error for bad `options`
-///         (residual_tolerance not > 0, axis_tolerance or a PBH tolerance not >= 0,
+///         (residual_tolerance, axis_tolerance or a PBH tolerance not finite and >= 0,
 ///         max_newton_steps < 0). It never returns a result that failed.
 /// \see A. J. Laub, IEEE Trans. Automat. Control 24 (1979) 913–921; D. L. Kleinman, IEEE
 ///      Trans. Automat. Control 13 (1968) 114–115.
