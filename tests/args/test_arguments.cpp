@@ -8,7 +8,6 @@
 // Adding a public function: add a Probe and a FuzzCase to the table of its namespace
 // (probes_<namespace>.hpp), or, for a function that takes no input, a line in exemptions.txt.
 // Fuzz seed: WALTERS_FUZZ_SEED (default 20261216); runs per case scale with WALTERS_FUZZ_SCALE.
-#define BOOST_TEST_MODULE arguments
 #include <boost/test/unit_test.hpp>
 
 #include "arg_probes.hpp"
@@ -31,6 +30,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+BOOST_AUTO_TEST_SUITE(test_arguments)
 
 namespace wa = walters::args;
 
@@ -410,4 +411,6 @@ BOOST_AUTO_TEST_CASE(vortex) { run_fuzz("vortex"); }
 BOOST_AUTO_TEST_CASE(control) { run_fuzz("control"); }
 BOOST_AUTO_TEST_CASE(towed) { run_fuzz("towed"); }
 BOOST_AUTO_TEST_CASE(maglev) { run_fuzz("maglev"); }
+BOOST_AUTO_TEST_SUITE_END()
+
 BOOST_AUTO_TEST_SUITE_END()
