@@ -1,5 +1,6 @@
 #include "walters/annular/principal_value.hpp"
 
+#include "../input_checks.hpp"
 #include "walters/error.hpp"
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -33,9 +34,10 @@ double cot_kernel_principal_value(const std::function<double(double)>& f, double
   // that norm is pure round-off and the bisection never stops. Adding sin x (integral 2)
   // gives the tolerance an absolute floor of about 2e-13.
   auto h = [&](double x) { return g(x) + std::sin(x); };
-  return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(h, 0.0, std::numbers::pi,
+  return walters::detail::finite_result("Appendix A", "principal value",
+                                        boost::math::quadrature::gauss_kronrod<double, 61>::integrate(h, 0.0, std::numbers::pi,
                                                                         15, 1e-13) -
-         2.0;
+         2.0);
 }
 
 double cot_kernel_principal_value_subtracted(const std::function<double(double)>& f,
@@ -55,31 +57,32 @@ double cot_kernel_principal_value_subtracted(const std::function<double(double)>
   double sum = 0.0;
   if (p > 0.0) sum += ts.integrate(g, 0.0, p, 1e-10);
   sum += ts.integrate(g, p, two_pi, 1e-10);
-  return sum; // + f(phi) * PV int cot((theta - phi)/2) dtheta, which is 0 over a period
+  // + f(phi) * PV int cot((theta - phi)/2) dtheta, which is 0 over a period
+  return walters::detail::finite_result("Appendix A", "principal value", sum);
 }
 
 double cosine_cot_integral(int n, double phi_rad) {
   check::at_least("Eq. (3.48)", "harmonic n", n, 0);
   check::finite("Eq. (3.48)", "singular point phi", phi_rad);
-  return cot_kernel_principal_value([n](double th) { return std::cos(n * th); }, phi_rad);
+  return walters::detail::finite_result("Eq. (3.48)", "result of cosine_cot_integral", cot_kernel_principal_value([n](double th) { return std::cos(n * th); }, phi_rad));
 }
 
 double cosine_cot_integral_closed_form(int n, double phi_rad) {
   check::at_least("Eq. (3.49)", "harmonic n", n, 0);
   check::finite("Eq. (3.49)", "singular point phi", phi_rad);
-  return -two_pi * std::sin(n * phi_rad);
+  return walters::detail::finite_result("Eq. (3.49)", "result of cosine_cot_integral_closed_form", -two_pi * std::sin(n * phi_rad));
 }
 
 double sine_cot_integral(int m, double phi_rad) {
   check::at_least("Eq. (3.54)", "harmonic m", m, 0);
   check::finite("Eq. (3.54)", "singular point phi", phi_rad);
-  return cot_kernel_principal_value([m](double th) { return std::sin(m * th); }, phi_rad);
+  return walters::detail::finite_result("Eq. (3.54)", "result of sine_cot_integral", cot_kernel_principal_value([m](double th) { return std::sin(m * th); }, phi_rad));
 }
 
 double sine_cot_integral_closed_form(int m, double phi_rad) {
   check::at_least("Eq. (3.54)", "harmonic m", m, 0);
   check::finite("Eq. (3.54)", "singular point phi", phi_rad);
-  return m == 0 ? 0.0 : two_pi * std::cos(m * phi_rad);
+  return walters::detail::finite_result("Eq. (3.54)", "result of sine_cot_integral_closed_form", m == 0 ? 0.0 : two_pi * std::cos(m * phi_rad));
 }
 
 } // namespace walters::annular

@@ -4,6 +4,7 @@
 #include "care_internal.hpp"
 #include "validate.hpp"
 #include "walters/control/errors.hpp"
+#include "walters/error.hpp"
 #include "walters/control/lyapunov.hpp"
 #include "walters/control/ordered_schur.hpp"
 
@@ -121,7 +122,8 @@ Eigen::MatrixXd care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   detail::check_care_problem(ref, a, b, q, r);
   detail::require_shape(ref, "K", k, a.rows(), a.rows());
   detail::require_finite(ref, "K", k);
-  return detail::residual_s(a, detail::riccati_s(b, r), q, k);
+  return detail::require_finite_result(ref, "residual R(K)",
+                                       detail::residual_s(a, detail::riccati_s(b, r), q, k));
 }
 
 double care_relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -130,13 +132,20 @@ double care_relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   detail::check_care_problem(ref, a, b, q, r);
   detail::require_shape(ref, "K", k, a.rows(), a.rows());
   detail::require_finite(ref, "K", k);
-  return detail::relative_residual_s(a, detail::riccati_s(b, r), detail::symmetric_part(q), k);
+  return detail::require_finite_result(
+      ref, "relative residual",
+      detail::relative_residual_s(a, detail::riccati_s(b, r), detail::symmetric_part(q), k));
 }
 
 CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                         const Eigen::MatrixXd& q_in, const Eigen::MatrixXd& r,
                         const CareOptions& options) {
   detail::check_care_problem(ref, a, b, q_in, r);
+  // 0 is a valid (unreachable) target: solve_care() then raises convergence_error.
+  check::non_negative(ref, "options.residual_tolerance", options.residual_tolerance);
+  check::non_negative(ref, "options.axis_tolerance", options.axis_tolerance);
+  check::at_least(ref, "options.max_newton_steps", options.max_newton_steps, 0);
+  detail::require_pbh_tolerance(ref, "options.pbh", options.pbh.rank, options.pbh.stability);
   const Eigen::Index n = a.rows();
   const Eigen::MatrixXd q = detail::symmetric_part(q_in);
   const Eigen::MatrixXd s = detail::riccati_s(b, r);

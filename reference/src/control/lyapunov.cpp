@@ -46,7 +46,7 @@ Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& f, const Eigen::MatrixXd& 
                             "LAPACK dtrsyl scaled the right-hand side by " + detail::fmt(scale));
   Eigen::MatrixXd x = u * (y / scale) * u.transpose();
   if ((w - w.transpose()).norm() <= detail::symmetry_tol * w.norm()) x = detail::symmetric_part(x);
-  return x;
+  return detail::require_finite_result(ref, "solution X", x);
 }
 
 } // namespace walters::control

@@ -25,6 +25,8 @@ OrderedSchur stable_ordered_schur(const Eigen::MatrixXd& m) {
   out.min_abs_real = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < schur.values.size(); ++i)
     out.min_abs_real = std::min(out.min_abs_real, std::abs(schur.values(i).real()));
+  detail::require_finite_result(ref, "Schur factor U", out.U);
+  detail::require_finite_result(ref, "Schur form T", out.T);
   return out;
 }
 
