@@ -1,12 +1,29 @@
-# Documentation: Doxygen (MathJax from Debian's libjs-mathjax, no CDN). Target `docs`
-# regenerates the audit first, so the audit report and the figures are part of the site.
+# Documentation: Doxygen with MathJax 2 copied from Debian's libjs-mathjax into the output
+# (the folder works when copied anywhere, without a network). Target `docs` regenerates the
+# audit first, so the audit report and the figures are part of the site; scripts/docs-pages
+# writes the generated pages before Doxygen and links erratum ids and program paths after it;
+# with WALTERS_DOCS_RENDER_CHECK, scripts/check-docs-render then loads every page with maths
+# from a copy of the folder in headless Chromium and fails on any MathJax error.
 option(WALTERS_DOCS_WARN_AS_ERROR "Fail the docs build on any Doxygen warning" OFF)
+option(WALTERS_DOCS_RENDER_CHECK "Check every formula of the built docs in headless Chromium" OFF)
 find_package(Doxygen QUIET)
+find_package(Python3 COMPONENTS Interpreter QUIET)
 set(WALTERS_MATHJAX_DIR "/usr/share/javascript/mathjax" CACHE PATH "Offline MathJax 2 (libjs-mathjax)")
 
-if(NOT DOXYGEN_FOUND)
-  add_custom_target(docs COMMAND ${CMAKE_COMMAND} -E echo "docs: doxygen is not installed (apt-get install doxygen libjs-mathjax)" COMMAND ${CMAKE_COMMAND} -E false)
+# A \thesiseq-tagged function that no unit test calls fails this test (label `unit`).
+if(Python3_FOUND AND WALTERS_BUILD_TESTS)
+  add_test(NAME unit.docs.tagged_functions_tested
+           COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/docs-pages" untested
+                   --source "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(unit.docs.tagged_functions_tested PROPERTIES LABELS unit)
+endif()
+
+if(NOT DOXYGEN_FOUND OR NOT Python3_FOUND)
+  add_custom_target(docs COMMAND ${CMAKE_COMMAND} -E echo "docs: doxygen or python3 is not installed (apt-get install doxygen libjs-mathjax python3)" COMMAND ${CMAKE_COMMAND} -E false)
   return()
+endif()
+if(WALTERS_DOCS_RENDER_CHECK)
+  find_program(WALTERS_CHROMIUM NAMES chromium chromium-browser REQUIRED)
 endif()
 
 set(WALTERS_DOCS_OUT "${PROJECT_BINARY_DIR}/docs")
@@ -40,12 +57,30 @@ endforeach()
 file(WRITE "${WALTERS_DOCS_GENERATED}/examples.dox" "${examples}")
 
 configure_file(Doxyfile.in "${WALTERS_DOCS_OUT}/Doxyfile" @ONLY)
+set(html "${WALTERS_DOCS_OUT}/html")
+set(render_check "")
+if(WALTERS_DOCS_RENDER_CHECK)
+  set(render_check COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-docs-render"
+                           "${html}" --chromium "${WALTERS_CHROMIUM}")
+endif()
 add_custom_target(docs
-  COMMAND ${CMAKE_COMMAND} -E make_directory "${WALTERS_DOCS_OUT}/html"
-  COMMAND ${CMAKE_COMMAND} -E create_symlink "${WALTERS_MATHJAX_DIR}" "${WALTERS_DOCS_OUT}/html/mathjax"
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/docs-pages" pages
+          --source "${PROJECT_SOURCE_DIR}" --audit "${WALTERS_AUDIT_DIR}" --out "${WALTERS_DOCS_GENERATED}"
+  # An older build tree may hold html/mathjax as a symlink into the system: remove the link only.
+  COMMAND ${CMAKE_COMMAND} -E rm -rf "${html}/mathjax"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${html}/mathjax"
   COMMAND ${DOXYGEN_EXECUTABLE} "${WALTERS_DOCS_OUT}/Doxyfile"
+  COMMAND ${CMAKE_COMMAND} -E copy "${WALTERS_MATHJAX_DIR}/MathJax.js" "${html}/mathjax/"
+  COMMAND ${CMAKE_COMMAND} -E copy_directory "${WALTERS_MATHJAX_DIR}/extensions" "${html}/mathjax/extensions"
+  COMMAND ${CMAKE_COMMAND} -E copy_directory "${WALTERS_MATHJAX_DIR}/jax/input/TeX" "${html}/mathjax/jax/input/TeX"
+  COMMAND ${CMAKE_COMMAND} -E copy_directory "${WALTERS_MATHJAX_DIR}/jax/output/HTML-CSS" "${html}/mathjax/jax/output/HTML-CSS"
+  COMMAND ${CMAKE_COMMAND} -E copy_directory "${WALTERS_MATHJAX_DIR}/jax/element" "${html}/mathjax/jax/element"
+  COMMAND ${CMAKE_COMMAND} -E copy_directory "${WALTERS_MATHJAX_DIR}/fonts/HTML-CSS" "${html}/mathjax/fonts/HTML-CSS"
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/docs-pages" html
+          --source "${PROJECT_SOURCE_DIR}" --audit "${WALTERS_AUDIT_DIR}" --html "${html}"
+  ${render_check}
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-  COMMENT "Doxygen -> ${WALTERS_DOCS_OUT}/html/index.html"
+  COMMENT "Doxygen -> ${html}/index.html"
   VERBATIM)
 if(TARGET coverage)
   add_dependencies(docs coverage)
