@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -32,6 +33,33 @@ std::string trim(std::string s) {
   const auto first = s.find_first_not_of(" \r\n");
   const auto last = s.find_last_not_of(" \r\n");
   return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+}
+
+// gnuplot's Symbol-font markup ("{/Symbol a}") becomes UTF-8 Greek ("α"): SVG viewers have
+// no Symbol font and would show the Latin letter.
+std::string greek_utf8(const std::string& text) {
+  static const std::map<char, std::string> greek{
+      {'a', "α"}, {'b', "β"}, {'c', "χ"}, {'d', "δ"}, {'e', "ε"}, {'f', "φ"}, {'g', "γ"},
+      {'h', "η"}, {'i', "ι"}, {'j', "ϕ"}, {'k', "κ"}, {'l', "λ"}, {'m', "μ"}, {'n', "ν"},
+      {'o', "ο"}, {'p', "π"}, {'q', "θ"}, {'r', "ρ"}, {'s', "σ"}, {'t', "τ"}, {'u', "υ"},
+      {'v', "ϖ"}, {'w', "ω"}, {'x', "ξ"}, {'y', "ψ"}, {'z', "ζ"}, {'D', "Δ"}, {'F', "Φ"},
+      {'G', "Γ"}, {'L', "Λ"}, {'P', "Π"}, {'Q', "Θ"}, {'S', "Σ"}, {'W', "Ω"}, {'X', "Ξ"},
+      {'Y', "Ψ"}, {'U', "ϒ"}};
+  static const std::string open = "{/Symbol ";
+  std::string out;
+  std::size_t at = 0;
+  while (true) {
+    const auto start = text.find(open, at);
+    const auto end = start == std::string::npos ? start : text.find('}', start);
+    if (end == std::string::npos) break;
+    out += text.substr(at, start - at);
+    for (const char c : text.substr(start + open.size(), end - start - open.size())) {
+      const auto it = greek.find(c);
+      out += it == greek.end() ? std::string(1, c) : it->second;
+    }
+    at = end + 1;
+  }
+  return out + text.substr(at);
 }
 
 nlohmann::ordered_json optional_number(const std::optional<double>& v) {
@@ -259,14 +287,26 @@ void Session::figure(const std::string& name, const std::string& title,
     }
   }
   std::ofstream gp(dir / (name + ".gp"));
+  // Eight line types that stay apart in grey-scale print and for colour-blind readers:
+  // the Okabe-Ito palette (no pale yellow), each with its own dash pattern and point type.
   gp << "set terminal svg size 860,600 dynamic enhanced font 'sans,12'\n"
+     << "set encoding utf8\n"
      << "set output '" << name << ".svg'\n"
      << "set datafile separator ','\n"
      << "set key autotitle columnhead\n"
      << "set grid\n"
+     << "set linetype 1 lc rgb '#000000' lw 2 dt 1 pt 7\n"
+     << "set linetype 2 lc rgb '#D55E00' lw 2 dt 2 pt 5\n"
+     << "set linetype 3 lc rgb '#0072B2' lw 2 dt 4 pt 9\n"
+     << "set linetype 4 lc rgb '#009E73' lw 2 dt 5 pt 13\n"
+     << "set linetype 5 lc rgb '#CC79A7' lw 2 dt 3 pt 4\n"
+     << "set linetype 6 lc rgb '#E69F00' lw 2 dt (12,4,2,4,2,4) pt 6\n"
+     << "set linetype 7 lc rgb '#56B4E9' lw 2 dt (2,6) pt 8\n"
+     << "set linetype 8 lc rgb '#666666' lw 2 dt (16,6) pt 12\n"
+     << "set linetype cycle 8\n"
      << "data = '" << name << ".csv'\n"
-     << "set title \"" << title << "\" noenhanced\n"
-     << gnuplot_body << '\n';
+     << "set title \"" << greek_utf8(title) << "\" noenhanced\n"
+     << greek_utf8(gnuplot_body) << '\n';
   gp.close();
   static const bool have_gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
   if (have_gnuplot) {
