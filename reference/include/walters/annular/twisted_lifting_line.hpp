@@ -13,7 +13,7 @@
 ///     B_n\Bigl(1 + 2n\frac{m_0c}{8r}\Bigr) = \tfrac12 V_\infty c\,m_0\,b_n, \f]
 /// with \f$a_n, b_n\f$ the Fourier coefficients of \f$\alpha\sin\theta+\alpha_T\f$. Eq. (3.57) as
 /// printed has the common factor \f$1 + m_0c/8r\f$ on every term, which is right only for
-/// \f$A_0\f$ and \f$B_0\f$.
+/// \f$A_0\f$ (the factor of \f$B_0\f$ is 1).
 /// Derivation: \ref derivation_annular_wing. Tests: tests/annular/test_twisted_lifting_line.cpp.
 
 #include "walters/annular/strip_theory.hpp"
