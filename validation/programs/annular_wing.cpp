@@ -735,10 +735,10 @@ int main(int argc, char** argv) {
                {"AR", "strip (3.39)", "lifting line (3.59)", "alternate (Weissinger)", "vortex-ring lattice 6x48",
                 "measured attached range", "measured alpha <= 9 deg", "vortex-ring lattice 6x64 extrapolated"},
                cla_rows,
-               "set xlabel 'AR = 2r/c'\nset ylabel 'C_{L{/Symbol a}} (1/rad)'\nset key left top\nset logscale x\nset xrange [0.25:4]\nset yrange [0:11]\n"
+               "set xlabel 'AR = 2r/c'\nset ylabel 'C_{L{/Symbol a}} (1/rad)'\nset key left top\nset logscale x 2\nset xtics (0.25, 0.5, 1, 2, 4)\nset xrange [0.25:4]\nset yrange [0:11]\n"
                "plot data u 1:2 w lp t 'strip', '' u 1:3 w lp t 'lifting line', '' u 1:4 w lp t 'alternate', "
                "'' u 1:5 w lp t 'vortex-ring lattice', '' u 1:6 w p pt 7 ps 1.5 t 'measured (attached)', "
-               "'' u 1:7 w p pt 6 ps 1.5 t 'measured ({/Symbol a} <= 9 deg)', '' u 1:8 w l dt 2 t 'lattice, extrapolated'");
+               "'' u 1:7 w p pt 6 ps 1.5 t 'measured (α ≤ 9°)', '' u 1:8 w l dt 2 t 'lattice, extrapolated'");
   {
     std::vector<std::vector<double>> conv;
     for (int nx : {1, 2, 4, 8}) {

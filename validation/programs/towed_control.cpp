@@ -314,8 +314,8 @@ int main(int argc, char** argv) {
                  rows,
                  "set logscale x\nset xlabel 'frequency (rad/s)'\nset ylabel '|w/w_F| (dB)'\nset key bottom left\n"
                  "plot data u 1:2 w l dt 3 lc rgb 'gray' t 'open loop (unstable, formal)', "
-                 "'' u 1:3 w l lw 2 t 'LQR, eta only', '' u 1:4 w l lw 2 t 'LQR, eta and xi', "
-                 "'' u 1:5 w l dt 2 t 'as printed, eta only', '' u 1:6 w l dt 2 t 'as printed, eta and xi'");
+                 "'' u 1:3 w l lw 2 t 'LQR, η only', '' u 1:4 w l lw 2 t 'LQR, η and ξ', "
+                 "'' u 1:5 w l dt 2 t 'as printed, η only', '' u 1:6 w l dt 2 t 'as printed, η and ξ'");
   }
   std::sort(table_rows.begin(), table_rows.end());
   audit.figure("towed_flexible_mode_table",
@@ -324,6 +324,6 @@ int main(int argc, char** argv) {
                 "eta_xi_omega", "eta_xi_zeta", "eta_xi_peak_dB"},
                table_rows,
                "set xlabel 'spring stiffness k (N m)'\nset ylabel 'damping ratio of the flexible mode'\nset key top left\n"
-               "plot data u 1:3 w lp t 'open loop', '' u 1:6 w lp t 'LQR, eta only', '' u 1:9 w lp t 'LQR, eta and xi'");
+               "plot data u 1:3 w lp t 'open loop', '' u 1:6 w lp t 'LQR, η only', '' u 1:9 w lp t 'LQR, η and ξ'");
   return audit.finish();
 }

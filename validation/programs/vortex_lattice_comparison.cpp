@@ -280,7 +280,7 @@ int main(int argc, char** argv) {
                  "set title 'Flat-plate lift-curve slope: vortex lattice, limits and Eq. (3.1)' noenhanced\nset logscale x 2\nset xlabel 'aspect ratio AR'\nset ylabel 'C_{L{/Symbol a}} (1/rad)'\nset yrange [0:7]\n"
                  "set key top left\nplot data u 1:2 w lp pt 7 t 'VLM rectangle', '' u 1:3 w lp pt 9 t 'VLM delta', "
                  "'' u 1:4 w l lw 2 t 'Eq. (3.1)', '' u 1:5 w l dt 2 t 'lifting line (rectangle)', "
-                 "'' u 1:6 w l dt 3 t 'pi AR/2', '' u 1:7 w l dt 4 t '2 pi'");
+                 "'' u 1:6 w l dt 3 t 'πAR/2', '' u 1:7 w l dt 4 t '2π'");
   }
   return audit.finish();
 }

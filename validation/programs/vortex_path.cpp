@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
                  "Appendix B: Vortex1 (Heun, n = 200) against the closed form of Eq. (3.31); the last state is not printed",
                  {"xbar", "Heun theta (single)", "closed form", "rows written to vort.out", "Heun error x 1e6 (double)"},
                  rows,
-                 "set xlabel 'xbar = x/R'\nset ylabel 'theta (rad)'\nset y2label 'Heun error (1e-6 rad)'\n"
+                 "set xlabel 'x̄ = x/R'\nset ylabel 'θ (rad)'\nset y2label 'Heun error (1e-6 rad)'\n"
                  "set y2tics\nset key left top\n"
                  "plot data u 1:3 w l lw 2, '' u 1:4 every 10 w p pt 6, '' u 1:5 axes x1y2 w l dt 2");
   }
