@@ -18,12 +18,22 @@ if(Python3_FOUND AND WALTERS_BUILD_TESTS)
   set_tests_properties(unit.docs.tagged_functions_tested PROPERTIES LABELS unit)
 endif()
 
+# The render check must be able to fail: on a fixture folder with a bad formula, a broken link,
+# an unlinked erratum id and an external script it must report each (label `docs`).
+find_program(WALTERS_CHROMIUM NAMES chromium chromium-browser)
+if(Python3_FOUND AND WALTERS_BUILD_TESTS AND WALTERS_CHROMIUM AND EXISTS "${WALTERS_MATHJAX_DIR}/MathJax.js")
+  add_test(NAME docs.render_check_selftest
+           COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-docs-render"
+                   --self-test "${WALTERS_MATHJAX_DIR}" --chromium "${WALTERS_CHROMIUM}")
+  set_tests_properties(docs.render_check_selftest PROPERTIES LABELS docs TIMEOUT 600)
+endif()
+
 if(NOT DOXYGEN_FOUND OR NOT Python3_FOUND)
   add_custom_target(docs COMMAND ${CMAKE_COMMAND} -E echo "docs: doxygen or python3 is not installed (apt-get install doxygen libjs-mathjax python3)" COMMAND ${CMAKE_COMMAND} -E false)
   return()
 endif()
-if(WALTERS_DOCS_RENDER_CHECK)
-  find_program(WALTERS_CHROMIUM NAMES chromium chromium-browser REQUIRED)
+if(WALTERS_DOCS_RENDER_CHECK AND NOT WALTERS_CHROMIUM)
+  message(FATAL_ERROR "WALTERS_DOCS_RENDER_CHECK needs chromium (apt-get install chromium)")
 endif()
 
 set(WALTERS_DOCS_OUT "${PROJECT_BINARY_DIR}/docs")
