@@ -6,7 +6,7 @@
 /// With \f$|y_k| \le y_{k\max}\f$ and \f$|u_j| \le u_{j\max}\f$ the cost
 /// \f$J = \int_0^\infty \sum_k (y_k/y_{k\max})^2 + \rho\sum_j (u_j/u_{j\max})^2\,dt\f$ is (3.92)
 /// with the weights below. Derivation: \ref derivation_lqr. Tests:
-/// tests/control/test_bryson.cpp.
+/// tests/control/test_lqr.cpp.
 
 #include <Eigen/Dense>
 

@@ -5,7 +5,7 @@
 ///
 /// Method: Bartels–Stewart on the complex Schur form \f$F = U T U^*\f$; the transformed
 /// equation \f$T^* Y + Y T = -U^* W U\f$ is solved column by column by forward substitution
-/// (\f$T^*\f$ is lower triangular). Tests: tests/control/test_lyapunov.cpp.
+/// (\f$T^*\f$ is lower triangular). Tests: tests/control/test_numerics.cpp.
 
 #include <Eigen/Dense>
 

@@ -7,7 +7,7 @@
 /// here by the direct swapping method of Bai and Demmel: solve the small Sylvester equation
 /// \f$T_{11}X - XT_{22} = T_{12}\f$, take the orthogonal factor \f$Q\f$ of a QR factorisation of
 /// \f$[-X;\;I]\f$ (for two 1×1 blocks \f$Q\f$ is a single Givens rotation) and apply
-/// \f$T \leftarrow Q^T T Q\f$, \f$U \leftarrow UQ\f$. Tests: tests/control/test_ordered_schur.cpp.
+/// \f$T \leftarrow Q^T T Q\f$, \f$U \leftarrow UQ\f$. Tests: tests/control/test_numerics.cpp.
 
 #include <Eigen/Dense>
 
