@@ -11,7 +11,7 @@
 /// subspace \f$\operatorname{span}[U_{11}; U_{21}]\f$. Newton (Kleinman) correction steps
 /// \f$(A-SK)^T\Delta + \Delta(A-SK) = -\mathcal{R}(K)\f$, \f$S = BR^{-1}B^T\f$, then refine
 /// \f$K\f$ while the residual falls. Derivation: \ref derivation_lqr. Tests:
-/// tests/control/test_care.cpp, test_care_hard.cpp.
+/// tests/control/test_care.cpp, tests/control/test_care_hard.cpp.
 
 #include "walters/control/stabilisability.hpp"
 

@@ -5,7 +5,7 @@
 ///        stabilising gain. They cross-check solve_care() in the tests and may be used on
 ///        their own.
 ///
-/// Tests: tests/control/test_care_properties.cpp, test_care_hard.cpp.
+/// Tests: tests/control/test_care_properties.cpp, tests/control/test_care_hard.cpp.
 
 #include <Eigen/Dense>
 
