@@ -367,7 +367,7 @@ int main(int argc, char** argv) {
                  gp_bode + "plot for [c=2:6] data u 1:c w l t columnheader(c)");
     rows.clear();
     for (Eigen::Index i = 0; i < fgrid.size(); ++i) rows.push_back({fgrid(i), b_no[1.5](i), b_nocost[1.5](i), bode_rigid(i)});
-    audit.figure("fig_5-14", "Figure 5-14: delta and nu in the cost function, f = 1.5 Hz" + unstated_title,
+    audit.figure("fig_5-14", "Figure 5-14: δ and ν in the cost function, f = 1.5 Hz" + unstated_title,
                  {"f_Hz", "delta and nu weighted", "delta and nu not weighted", "rigid 6DOF"}, rows,
                  gp_bode + "plot data u 1:2 w l lw 2 t columnheader(2), '' u 1:3 w l dt 2 lw 2 t columnheader(3), '' u 1:4 w l dt 3 t columnheader(4)");
     for (const auto& [f, name] : {std::pair{2.5, "fig_5-15"}, std::pair{0.75, "fig_5-16"}}) {
@@ -425,8 +425,8 @@ int main(int argc, char** argv) {
                 "steady |delta| (rad) after the step: non-linear trim deflection plus the closed-loop DC response to 2 cm: " + list(dss));
     const char* names[3] = {"fig_5-10", "fig_5-11", "fig_5-12"};
     const char* caps[3] = {"Figure 5-10: 6DOF and 7DOF non-linear responses to a 2 cm track step, z",
-                           "Figure 5-11: 6DOF and 7DOF non-linear responses to a 2 cm track step, theta",
-                           "Figure 5-12: 7DOF non-linear responses to a 2 cm track step, delta"};
+                           "Figure 5-11: 6DOF and 7DOF non-linear responses to a 2 cm track step, θ",
+                           "Figure 5-12: 7DOF non-linear responses to a 2 cm track step, δ"};
     const char* units[3] = {"z (ft)", "theta (rad)", "delta (rad)"};
     for (int k = 0; k < 3; ++k) {
       std::vector<std::vector<double>> rows;

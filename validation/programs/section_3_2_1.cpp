@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
     }
     audit.figure("lifting_line_stations",
                  "Supplementary to Eqs. (3.5)-(3.15): lifting-line C_La and y0/s against the number of stations "
-                 "(FPHS rectangle AR 1.75; APVS trapezoid AR 2.05, lambda .773); the thesis uses 4",
+                 "(FPHS rectangle AR 1.75; APVS trapezoid AR 2.05, λ .773); the thesis uses 4",
                  {"stations", "FPHS C_La", "FPHS y0/s", "APVS C_La", "APVS y0/s centroid", "APVS y0/s Eq. (3.15) as printed"},
                  rows,
                  "unset title\nset multiplot layout 1,2 title 'Lifting line: convergence with the number of stations'\nset xlabel 'stations N'\nset logscale x 2\nset key bottom right\n"

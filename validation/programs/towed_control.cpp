@@ -308,7 +308,7 @@ int main(int argc, char** argv) {
                       magnitude_db(q1(j)), magnitude_db(q2(j))});
     audit.figure(fig_names[i],
                  "Figure " + std::string(fig_names[i]).substr(4) + ": towed vehicle gust response w/w_F, k = " + fmt(ks[i], 4) +
-                     " N m, LQR with eta only and with eta and xi",
+                     " N m, LQR with η only and with η and ξ",
                  {"omega_rad_s", "open_loop_dB", "eta_only_dB", "eta_xi_dB", "as_printed_eta_only_dB",
                   "as_printed_eta_xi_dB"},
                  rows,

@@ -274,7 +274,7 @@ int main(int argc, char** argv) {
     }
     audit.figure("vlm_validation",
                  "Beyond the thesis: vortex-lattice lift-curve slope of flat rectangular and delta wings against aspect ratio, "
-                 "with the slender-wing limit pi AR/2 (Jones 1946), lifting line (32 stations) and Eq. (3.1)",
+                 "with the slender-wing limit πAR/2 (Jones 1946), lifting line (32 stations) and Eq. (3.1)",
                  {"AR", "VLM rectangle", "VLM delta", "Eq. (3.1)", "lifting line rectangle", "slender wing pi AR/2", "2pi"},
                  rows,
                  "set title 'Flat-plate lift-curve slope: vortex lattice, limits and Eq. (3.1)' noenhanced\nset logscale x 2\nset xlabel 'aspect ratio AR'\nset ylabel 'C_{L{/Symbol a}} (1/rad)'\nset yrange [0:7]\n"
