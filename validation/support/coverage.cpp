@@ -103,12 +103,16 @@ int main(int argc, char** argv) try {
       covered = it != table_rows.end() && it->second.first > 0 && it->second.first == it->second.second;
     } else if (kind == "figure") covered = fs::exists(out / "figures" / ("fig_" + number + ".csv"));
     std::string fns, rows;
-    for (const auto& f : functions_of[number]) fns += (fns.empty() ? "" : ", ") + f + "()";
+    // Tags name equations and unnumbered results: "5.1" is Eq. (5.1), not Table 5.1.
+    const bool tagged_kind = kind == "equation" || kind == "unnumbered";
+    static const std::set<std::string> none;
+    const auto& item_functions = tagged_kind ? functions_of[number] : none;
+    for (const auto& f : item_functions) fns += (fns.empty() ? "" : ", ") + f + "()";
     const std::string source = kind == "table" ? "Table " + number
                                : kind == "figure" ? "Figure " + number
                                : kind == "equation" ? "Eq. (" + number + ")" : number;
     std::map<std::string, int> cited = verdicts_of[source];
-    for (const auto& f : functions_of[number])
+    for (const auto& f : item_functions)
       for (const auto& [v, n] : verdicts_by_function[f]) cited[v] += n;
     for (const auto& [v, n] : cited) rows += (rows.empty() ? "" : ", ") + v + " " + std::to_string(n);
     page << "| " << kind << " | " << number << " | " << items.text(i, "section") << " | "
