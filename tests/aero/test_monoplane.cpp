@@ -1,5 +1,4 @@
 // Trapezoidal-wing monoplane equation, Eqs. (3.11)-(3.12): the collocation matrix B and vector C.
-#define BOOST_TEST_MODULE aero_monoplane
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"

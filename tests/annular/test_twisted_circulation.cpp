@@ -1,6 +1,5 @@
 // Twisted ring wing: the twist symmetry of Eq. (3.52) and the circulation derivative of
 // Eqs. (3.44)/(3.53) (printed with cot and from n = 1; see errata E-ANNULAR-344, E-ANNULAR-353).
-#define BOOST_TEST_MODULE annular_twisted_circulation
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"

@@ -1,5 +1,4 @@
 // CARE residual and relative residual (Section 3.3.3), against scalar analytic values.
-#define BOOST_TEST_MODULE control_care_residual
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/care.hpp"

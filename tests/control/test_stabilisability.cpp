@@ -1,5 +1,4 @@
 // PBH observability / detectability test of (A, C) (existence conditions of Section 3.3.3).
-#define BOOST_TEST_MODULE control_stabilisability
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/errors.hpp"

@@ -1,5 +1,4 @@
 // Exact zero-order-hold discretisation (Section 3.3.3 time responses), against closed forms.
-#define BOOST_TEST_MODULE control_time_response
 #include <boost/test/unit_test.hpp>
 
 #include "walters/control/errors.hpp"

@@ -1,5 +1,4 @@
 // Eq. (3.89): aerodynamic pitching moment of the flexible Magneplane, by hand.
-#define BOOST_TEST_MODULE maglev_flexible_aero_moment
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"

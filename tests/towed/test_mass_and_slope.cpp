@@ -1,6 +1,5 @@
 // Section 3.3.1: the domain of the mass properties (G, Eqs. (3.65)-(3.75)) and the vehicle
 // lift-curve slope of the derivatives.
-#define BOOST_TEST_MODULE towed_mass_and_slope
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"

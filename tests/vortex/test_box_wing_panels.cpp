@@ -1,6 +1,5 @@
 // Section 5.1.2: gap of the vortex below the AHS (5.2), panel chords (5.9) and the lift per
 // unit span (5.6) of the box wing.
-#define BOOST_TEST_MODULE vortex_box_wing_panels
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
