@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 
+BOOST_AUTO_TEST_SUITE(test_monoplane)
+
 namespace aero = walters::aero;
 namespace tt = boost::test_tools;
 constexpr double pi = std::numbers::pi;
@@ -57,3 +59,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_geometry) {
   WALTERS_CHECK_DOMAIN_ERROR(aero::monoplane_matrix(2.0, 1.5, 4), "Eq. (3.12)", "1.5");
   WALTERS_CHECK_DOMAIN_ERROR(aero::monoplane_vector(2.0, 0.5, 0), "Eq. (3.12)", "0");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

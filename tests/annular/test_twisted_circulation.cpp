@@ -9,6 +9,8 @@
 #include <limits>
 #include <numbers>
 
+BOOST_AUTO_TEST_SUITE(test_twisted_circulation)
+
 namespace an = walters::annular;
 namespace tt = boost::test_tools;
 using std::numbers::pi;
@@ -58,3 +60,5 @@ BOOST_AUTO_TEST_CASE(derivative_rejects_non_finite_theta) {
   WALTERS_CHECK_DOMAIN_ERROR(an::circulation_derivative(w, std::numeric_limits<double>::infinity()),
                              "Eq. (3.53)", "theta");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

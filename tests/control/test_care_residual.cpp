@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+BOOST_AUTO_TEST_SUITE(test_care_residual)
+
 namespace ctl = walters::control;
 namespace tt = boost::test_tools;
 
@@ -58,3 +60,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_shapes_and_values) {
   BOOST_CHECK_THROW((void)ctl::care_relative_residual(s(1), s(1), s(1), s(1), s(std::nan(""))),
                     ctl::non_finite_error);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+BOOST_AUTO_TEST_SUITE(test_stabilisability)
+
 namespace ctl = walters::control;
 namespace tt = boost::test_tools;
 
@@ -67,3 +69,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_shapes_and_values) {
   bad(0, 1) = std::nan("");
   BOOST_CHECK_THROW((void)ctl::pbh_observability(bad, row(1, 0), false), ctl::non_finite_error);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+BOOST_AUTO_TEST_SUITE(test_time_response)
+
 namespace ctl = walters::control;
 namespace tt = boost::test_tools;
 
@@ -54,3 +56,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_interval_and_shapes) {
   BOOST_CHECK_THROW((void)ctl::zoh_discretise(one, one, -0.1), walters::domain_error);
   BOOST_CHECK_THROW((void)ctl::zoh_discretise(one, Eigen::MatrixXd::Zero(2, 1), 0.1), ctl::dimension_error);
 }
+
+BOOST_AUTO_TEST_SUITE_END()

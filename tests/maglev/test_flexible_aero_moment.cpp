@@ -7,6 +7,8 @@
 
 #include <limits>
 
+BOOST_AUTO_TEST_SUITE(test_flexible_aero_moment)
+
 namespace mg = walters::maglev;
 namespace tt = boost::test_tools;
 
@@ -57,3 +59,5 @@ BOOST_AUTO_TEST_CASE(rejects_bad_input) {
   backwards.u = -p.speed;
   WALTERS_CHECK_DOMAIN_ERROR(mg::flexible_aero_moment(p, backwards, {}, {}, 0.0), "Eq. (3.89)", "speed");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

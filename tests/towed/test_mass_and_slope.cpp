@@ -8,6 +8,8 @@
 
 #include <limits>
 
+BOOST_AUTO_TEST_SUITE(test_mass_and_slope)
+
 namespace tw = walters::towed;
 namespace tt = boost::test_tools;
 
@@ -43,3 +45,5 @@ BOOST_AUTO_TEST_CASE(vehicle_slope_by_hand) {
   WALTERS_CHECK_DOMAIN_ERROR(tw::vehicle_lift_curve_slope(2.0, 3.0, 0.5, 0.0), "Section 3.3.1 derivatives", "area S", "0");
   WALTERS_CHECK_DOMAIN_ERROR(tw::vehicle_lift_curve_slope(-1.0, 3.0, 0.5, 2.0), "Section 3.3.1 derivatives", "aft ring slope");
 }
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+BOOST_AUTO_TEST_SUITE(test_box_wing_panels)
+
 namespace vx = walters::vortex;
 namespace tt = boost::test_tools;
 using vx::BoxPanel;
@@ -57,3 +59,5 @@ BOOST_AUTO_TEST_CASE(lift_per_span_rejects_bad_input) {
   WALTERS_CHECK_DOMAIN_ERROR(d.lift_per_span(BoxPanel::ahs, 0.0, 492.0, 1.48, 0.0, 0.0), "Eq. (5.6)", "density rho", "0");
   WALTERS_CHECK_DOMAIN_ERROR(d.lift_per_span(BoxPanel::ahs, 0.0024, 492.0, -1.0, 0.0, 0.0), "Eq. (5.6)", "C_La", "-1");
 }
+
+BOOST_AUTO_TEST_SUITE_END()
