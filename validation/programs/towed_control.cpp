@@ -351,14 +351,14 @@ int main(int argc, char** argv) {
                       magnitude_db(q1(j)), magnitude_db(q2(j))});
     audit.figure(fig_names[i],
                  "Figure " + std::string(fig_names[i]).substr(4) + ": towed vehicle gust response w/w_F, k = " + fmt(ks[i], 4) +
-                     " N m, LQR with eta only and with eta and xi",
+                     " N m, LQR with η only and with η and ξ",
                  {"omega_rad_s", "open_loop_dB", "eta_only_dB", "eta_xi_dB", "as_printed_eta_only_dB",
                   "as_printed_eta_xi_dB"},
                  rows,
                  "set logscale x\nset xlabel 'frequency (rad/s)'\nset ylabel '|w/w_F| (dB)'\nset key bottom left\n"
                  "plot data u 1:2 w l dt 3 lc rgb 'gray' t 'open loop (unstable, formal)', "
-                 "'' u 1:3 w l lw 2 t 'LQR, eta only', '' u 1:4 w l lw 2 t 'LQR, eta and xi', "
-                 "'' u 1:5 w l dt 2 t 'as printed, eta only', '' u 1:6 w l dt 2 t 'as printed, eta and xi'");
+                 "'' u 1:3 w l lw 2 t 'LQR, η only', '' u 1:4 w l lw 2 t 'LQR, η and ξ', "
+                 "'' u 1:5 w l dt 2 t 'as printed, η only', '' u 1:6 w l dt 2 t 'as printed, η and ξ'");
   }
   std::sort(table_rows.begin(), table_rows.end());
   audit.figure("towed_flexible_mode_table",
@@ -367,6 +367,6 @@ int main(int argc, char** argv) {
                 "eta_xi_omega", "eta_xi_zeta", "eta_xi_peak_dB"},
                table_rows,
                "set xlabel 'spring stiffness k (N m)'\nset ylabel 'damping ratio of the flexible mode'\nset key top left\n"
-               "plot data u 1:3 w lp t 'open loop', '' u 1:6 w lp t 'LQR, eta only', '' u 1:9 w lp t 'LQR, eta and xi'");
+               "plot data u 1:3 w lp t 'open loop', '' u 1:6 w lp t 'LQR, η only', '' u 1:9 w lp t 'LQR, η and ξ'");
   return audit.finish();
 }
