@@ -15,6 +15,7 @@
 #include "probes_annular.hpp"
 #include "probes_control.hpp"
 #include "probes_core.hpp"
+#include "probes_linalg.hpp"
 #include "probes_maglev.hpp"
 #include "probes_towed.hpp"
 #include "probes_vortex.hpp"
@@ -41,7 +42,7 @@ const std::vector<wa::Table>& tables() {
   static const std::vector<wa::Table> all = {wa::core_table(),    wa::aero_table(),
                                              wa::annular_table(), wa::vortex_table(),
                                              wa::control_table(), wa::towed_table(),
-                                             wa::maglev_table()};
+                                             wa::maglev_table(), wa::linalg_table()};
   return all;
 }
 
@@ -319,6 +320,7 @@ BOOST_AUTO_TEST_CASE(vortex) { run_probes("vortex"); }
 BOOST_AUTO_TEST_CASE(control) { run_probes("control"); }
 BOOST_AUTO_TEST_CASE(towed) { run_probes("towed"); }
 BOOST_AUTO_TEST_CASE(maglev) { run_probes("maglev"); }
+BOOST_AUTO_TEST_CASE(linalg) { run_probes("linalg"); }
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_CASE(parser_finds_known_declarations) {
@@ -411,6 +413,7 @@ BOOST_AUTO_TEST_CASE(vortex) { run_fuzz("vortex"); }
 BOOST_AUTO_TEST_CASE(control) { run_fuzz("control"); }
 BOOST_AUTO_TEST_CASE(towed) { run_fuzz("towed"); }
 BOOST_AUTO_TEST_CASE(maglev) { run_fuzz("maglev"); }
+BOOST_AUTO_TEST_CASE(linalg) { run_fuzz("linalg"); }
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE_END()
