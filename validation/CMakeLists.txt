@@ -23,6 +23,8 @@ add_executable(walters_audit_runner support/audit_runner.cpp)
 target_link_libraries(walters_audit_runner PRIVATE walters_audit_support)
 walters_set_warnings(walters_audit_runner)
 
+add_subdirectory(cli) # the `walters` command and the case files the programs read
+
 file(GLOB WALTERS_VALIDATION_PROGRAMS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/programs/*.cpp")
 set(audit_commands "")
 set(audit_programs "")
@@ -31,7 +33,7 @@ foreach(source IN LISTS WALTERS_VALIDATION_PROGRAMS)
   get_filename_component(name "${source}" NAME_WE)
   set(target walters_validate_${name})
   add_executable(${target} "${source}")
-  target_link_libraries(${target} PRIVATE walters_audit_support)
+  target_link_libraries(${target} PRIVATE walters_audit_support walters_case)
   walters_set_warnings(${target})
   list(APPEND audit_programs ${target})
   list(APPEND audit_commands COMMAND ${target} --out "${WALTERS_AUDIT_DIR}")

@@ -2,10 +2,11 @@
 // vortex on the aft box wing (AHS, ASVS, APVS), Figures 5-6 to 5-9, and the conclusion that the
 // moments are small enough to ignore, measured.
 //
-// Inputs: validation/data/section_5_1_2_inputs.tsv, table_5_1_geometry.tsv. Printed values:
+// Inputs: validation/data/section_5_1_2_inputs.tsv, validation/cases/planform.toml. Printed values:
 // validation/ledger/box_wing_downwash.tsv. Findings: docs/errata.md (E-VORTEX-*).
 
 #include "audit.hpp"
+#include "planform_case.hpp"
 #include "tsv.hpp"
 
 #include "walters/aero/lift_curve_slope.hpp"
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
   }
   std::map<std::string, Surface> surf;
   {
-    const walters::data::Table t(WALTERS_VALIDATION_DATA_DIR "/table_5_1_geometry.tsv");
+    const walters::cli::PlanformTable t(WALTERS_CASES_DIR "/planform.toml");
     for (std::size_t i = 0; i < t.size(); ++i) {
       const auto m = t.text(i, "mounting") == "half" ? walters::aero::Mounting::half_wing
                                                      : walters::aero::Mounting::full_wing;

@@ -2,9 +2,10 @@
 // wing, the lambda = .77 example of the trapezoidal wing, and both flap examples. Also writes the
 // station-convergence figure of the lifting-line analyses (derivations/lifting_line_stations.md).
 //
-// Inputs: validation/data/section_3_2_1_examples.tsv and validation/data/table_5_1_geometry.tsv.
+// Inputs: validation/data/section_3_2_1_examples.tsv and validation/cases/planform.toml.
 
 #include "audit.hpp"
+#include "planform_case.hpp"
 #include "tsv.hpp"
 
 #include "walters/aero/flap.hpp"
@@ -49,7 +50,7 @@ double i1_trapezoid_rule(double lam, int m) {
 int main(int argc, char** argv) {
   walters::audit::Session audit("section_3_2_1", argc, argv);
   const walters::data::Table ex(WALTERS_VALIDATION_DATA_DIR "/section_3_2_1_examples.tsv");
-  const walters::data::Table geometry(WALTERS_VALIDATION_DATA_DIR "/table_5_1_geometry.tsv");
+  const walters::cli::PlanformTable geometry(WALTERS_CASES_DIR "/planform.toml");
   const double pi = std::numbers::pi;
 
   // --- Low aspect ratio of every surface.

@@ -1,6 +1,6 @@
 // Table 5.1, columns S, AR and C_La: recomputed from the printed chords and spans.
 //
-// Inputs: validation/data/table_5_1_geometry.tsv (chords, spans, and this project's reading
+// Inputs: validation/cases/planform.toml (chords, spans, and this project's reading
 // of how each surface is mounted). Printed values: validation/ledger/table_5_1.tsv.
 // Every mismatch is tried against candidate explanations; see docs/errata.md.
 

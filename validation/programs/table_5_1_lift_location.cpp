@@ -7,9 +7,10 @@
 //    reflected: Eq. (3.15) with A = B^-1 C alpha, Eq. (3.13), at the reflected AR and lambda = c_t/c_r.
 //  - AHS: a full wing spanning between the box sides; its loading is symmetric, so the resultant
 //    acts on the centre line, y0 = 0 (computed here as the first moment over the whole span).
-// Inputs: validation/data/table_5_1_geometry.tsv. Printed values: validation/ledger/table_5_1_lift_location.tsv.
+// Inputs: validation/cases/planform.toml. Printed values: validation/ledger/table_5_1_lift_location.tsv.
 
 #include "audit.hpp"
+#include "planform_case.hpp"
 #include "tsv.hpp"
 
 #include "walters/aero/monoplane.hpp"
@@ -66,7 +67,7 @@ double full_span_moment(const aero::CollocationSolution& sol) {
 
 int main(int argc, char** argv) {
   walters::audit::Session audit("table_5_1_lift_location", argc, argv);
-  const walters::data::Table geometry(WALTERS_VALIDATION_DATA_DIR "/table_5_1_geometry.tsv");
+  const walters::cli::PlanformTable geometry(WALTERS_CASES_DIR "/planform.toml");
   const double alpha = 1.0; // the lift location does not depend on alpha (linear theory)
   const int stations = 4;   // Section 3.2.1
 

@@ -1,14 +1,11 @@
 #pragma once
 // Inputs of the towed-vehicle validation programs (towed_vehicle.cpp, towed_control.cpp):
-// the Section 5.2.1 geometry, masses and flight condition of validation/data/towed_vehicle.tsv,
+// the Section 5.2.1 geometry, masses and flight condition of validation/cases/towed.toml,
 // and the one input the thesis leaves unstated, the flap moment slope dC_M/dxi.
 
-#include "tsv.hpp"
+#include "towed_case.hpp"
 
 #include "walters/towed/derivatives.hpp"
-
-#include <stdexcept>
-#include <string>
 
 namespace towed_inputs {
 
@@ -18,30 +15,27 @@ struct Inputs {
   walters::towed::FlightCondition flight;
   double k_nominal{};
   double k_cases[3]{};
+  double flap_chord_ratio{};
 };
 
+// The shipped case validation/cases/towed.toml, the same file `walters run` reads.
 inline Inputs read() {
-  const walters::data::Table t(WALTERS_VALIDATION_DATA_DIR "/towed_vehicle.tsv");
-  auto v = [&](const std::string& name) {
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (t.text(i, "name") == name) return t.number(i, "value");
-    throw std::runtime_error("towed_vehicle.tsv: no input " + name);
-  };
+  static const walters::cli::TowedCase t =
+      walters::cli::towed_case(walters::cli::load_case(WALTERS_CASES_DIR "/towed.toml"));
+  if (t.table_k.size() != 3) throw std::runtime_error("towed.toml: flexible_mode_table.k_N_m must list the 3 figure stiffnesses");
   Inputs in;
-  in.geometry = {v("R_F"), v("c_F"), v("l_F"), v("R"), v("c"), v("l")};
-  in.body = {v("m"), v("m_A"), v("B"), v("B_A"), v("c1"), v("c2"), v("c3")};
-  in.flight = {v("rho"), v("u0"), v("L_v"), v("C_D0")};
-  in.k_nominal = v("k_nominal");
-  in.k_cases[0] = v("k_case_1");
-  in.k_cases[1] = v("k_case_2");
-  in.k_cases[2] = v("k_case_3");
+  in.geometry = t.geometry;
+  in.body = t.body;
+  in.flight = t.flight;
+  in.k_nominal = t.k;
+  for (int i = 0; i < 3; ++i) in.k_cases[i] = t.table_k[static_cast<std::size_t>(i)];
+  in.flap_chord_ratio = t.flap_chord_ratio;
   return in;
 }
 
-// Unstated input: dC_M/dxi of the bending-mode flaps. Chosen as thin-aerofoil theory for a
-// plain flap of a quarter of the chord (E = 0.25, a common flap size), -0.6495 per rad. The
-// printed M_xi/B = 329 would correspond to -0.660 (E about 0.26); that number is NOT used.
-inline constexpr double flap_chord_ratio = 0.25;
-inline double dCm_dxi() { return walters::towed::thin_aerofoil_flap_moment_slope(flap_chord_ratio); }
+// Unstated input: dC_M/dxi of the bending-mode flaps, thin-aerofoil theory for a plain flap of
+// the chord ratio bending_flaps.chord_ratio of the case (0.25, a common flap size: -0.6495 per
+// rad). The printed M_xi/B = 329 would correspond to -0.660 (E about 0.26); that number is NOT used.
+inline double dCm_dxi() { return walters::towed::thin_aerofoil_flap_moment_slope(read().flap_chord_ratio); }
 
 } // namespace towed_inputs

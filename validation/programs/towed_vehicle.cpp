@@ -2,8 +2,8 @@
 // control derivatives, spring stiffness k and the matrices A, B, L of Eq. (3.75), recomputed
 // from the printed geometry, masses and flight condition.
 //
-// Inputs: validation/data/towed_vehicle.tsv (+ the flap moment slope, unstated, chosen in
-// towed_inputs.hpp). Printed values: validation/ledger/towed_vehicle.tsv. Every mismatch is
+// Inputs: validation/cases/towed.toml (+ the flap moment slope, unstated, chosen in
+// towed.toml and towed_inputs.hpp). Printed values: validation/ledger/towed_vehicle.tsv. Every mismatch is
 // tried against candidate readings; see docs/errata.md (E-TOWED-*).
 
 #include "audit.hpp"
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
   audit.explain("S5.2.1/C_Lv", "E-TOWED-S-ROUNDED", lab42, r42.C_Lv);
   audit.compare("S5.2.1/CLa_v", a.slope_vehicle, "walters::towed::vehicle_lift_curve_slope",
                 "Eq. (3.59) ring slopes 6.1525 (A = 2.6) + (S_F/S) 6.1165 (A_F = 2.56)");
-  audit.unstated("S5.2.1/C_D0", in.flight.C_D0, "validation/data/towed_vehicle.tsv",
+  audit.unstated("S5.2.1/C_D0", in.flight.C_D0, "validation/cases/towed.toml",
                  "C_D0 = 0.02 is listed among the computed quantities but no formula or source is "
                  "given; it is used as an input as printed");
   audit.compare("S5.2.1/C_Dv", a.C_Dv, "walters::towed::vehicle_drag_coefficient",

@@ -6,9 +6,10 @@
 // Planform choice (the thesis's figures are missing): unswept quarter-chord line, the straight
 // lifting line of the thesis's own analysis; the sensitivity to an unswept leading edge instead is
 // reported in the notes. Half wings are reflected about their root; the AHS is a full wing.
-// Inputs: validation/data/table_5_1_geometry.tsv.
+// Inputs: validation/cases/planform.toml.
 
 #include "audit.hpp"
+#include "planform_case.hpp"
 #include "tsv.hpp"
 
 #include "walters/aero/lift_curve_slope.hpp"
@@ -68,7 +69,7 @@ struct Surface {
 
 int main(int argc, char** argv) {
   walters::audit::Session audit("vortex_lattice_comparison", argc, argv);
-  const walters::data::Table geometry(WALTERS_VALIDATION_DATA_DIR "/table_5_1_geometry.tsv");
+  const walters::cli::PlanformTable geometry(WALTERS_CASES_DIR "/planform.toml");
   // The printed y0/s of Table 5.1 are read only to place them next to the computed values.
   const walters::data::Table printed_y(WALTERS_LEDGER_DIR "/table_5_1_lift_location.tsv");
   const auto printed_of = [&](const std::string& wing) {

@@ -1,10 +1,11 @@
 // Section 3.2.1 (Eqs. (3.16)-(3.34)), Appendix B (program Vortex1) and the vortex station of
 // Section 5.1.2: the strength and path of the FVS tip vortex up to the aft box wing, Figure 5-3.
 //
-// Inputs: validation/data/section_5_1_2_inputs.tsv and table_5_1_geometry.tsv. Printed values:
+// Inputs: validation/data/section_5_1_2_inputs.tsv and validation/cases/planform.toml. Printed values:
 // validation/ledger/vortex_path.tsv. Findings: docs/errata.md (E-VORTEX-*).
 
 #include "audit.hpp"
+#include "planform_case.hpp"
 #include "tsv.hpp"
 
 #include "walters/aero/lift_curve_slope.hpp"
@@ -48,7 +49,7 @@ std::string num(double v, int digits = 6) { return walters::audit::format_number
 int main(int argc, char** argv) {
   walters::audit::Session audit("vortex_path", argc, argv);
   auto in = read_inputs();
-  const walters::data::Table geometry(WALTERS_VALIDATION_DATA_DIR "/table_5_1_geometry.tsv");
+  const walters::cli::PlanformTable geometry(WALTERS_CASES_DIR "/planform.toml");
   double cr = 0, ct = 0, s = 0;
   for (std::size_t i = 0; i < geometry.size(); ++i)
     if (geometry.text(i, "wing") == "FVS") {

@@ -240,7 +240,12 @@ Record& Session::unstated(const std::string& key, std::optional<double> computed
 void Session::figure(const std::string& name, const std::string& title,
                      const std::vector<std::string>& columns,
                      const std::vector<std::vector<double>>& rows, const std::string& gnuplot_body) {
-  const fs::path dir = out_ / "figures";
+  write_figure(out_ / "figures", name, title, columns, rows, gnuplot_body);
+}
+
+void write_figure(const fs::path& dir, const std::string& name, const std::string& title,
+                  const std::vector<std::string>& columns,
+                  const std::vector<std::vector<double>>& rows, const std::string& gnuplot_body) {
   {
     std::ofstream csv(dir / (name + ".csv"));
     for (std::size_t i = 0; i < columns.size(); ++i) {

@@ -75,6 +75,12 @@ double printed_value(const std::string& text);
 /// its last digit).
 double half_unit_tolerance(const std::string& text);
 
+/// Writes `dir`/<name>.csv and <name>.gp and, if gnuplot is installed, renders <name>.svg
+/// (the figure code of Session::figure, shared with the `walters` command).
+void write_figure(const std::filesystem::path& dir, const std::string& name, const std::string& title,
+                  const std::vector<std::string>& columns,
+                  const std::vector<std::vector<double>>& rows, const std::string& gnuplot_body);
+
 /// The record-keeping of one validation program.
 class Session {
 public:

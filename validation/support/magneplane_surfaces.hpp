@@ -1,9 +1,9 @@
 #pragma once
 // The six Magneplane lifting surfaces of Table 5.1, recomputed from their printed chords and
-// spans (validation/data/table_5_1_geometry.tsv): shared by the programs that audit Table 5.1
+// spans (validation/cases/planform.toml): shared by the programs that audit Table 5.1
 // and the computations that use it downstream.
 
-#include "tsv.hpp"
+#include "planform_case.hpp"
 
 #include "walters/aero/lift_curve_slope.hpp"
 #include "walters/aero/planform.hpp"
@@ -30,7 +30,7 @@ inline MagneplaneSurface evaluate_surface(int n, const std::string& wing, double
 
 /// All six surfaces in Table 5.1 order.
 inline std::vector<MagneplaneSurface> magneplane_surfaces() {
-  const data::Table geometry(WALTERS_VALIDATION_DATA_DIR "/table_5_1_geometry.tsv");
+  const cli::PlanformTable geometry(WALTERS_CASES_DIR "/planform.toml");
   std::vector<MagneplaneSurface> out;
   for (std::size_t i = 0; i < geometry.size(); ++i)
     out.push_back(evaluate_surface(

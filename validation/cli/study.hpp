@@ -1,0 +1,54 @@
+#pragma once
+// What a study run produces: the result.json fields, the results part of report.md and the
+// figures (written by the audit's figure code, walters::audit::write_figure).
+
+#include "case.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace walters::cli {
+
+/// A figure: a table of columns, plotted as y columns against column x.
+struct Figure {
+  std::string name, title;
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  int x = 0;                 ///< column of the abscissa
+  std::vector<int> y;        ///< columns plotted
+  std::string setup;         ///< gnuplot `set` lines (axes, labels, scales)
+  std::string style = "l";   ///< gnuplot style: "l" lines, "lp", "p"
+  std::vector<int> y_x;      ///< abscissa column of each y (empty: x for all)
+};
+
+/// The outcome of one run.
+struct Outcome {
+  nlohmann::ordered_json result = nlohmann::ordered_json::object();
+  std::string report;  ///< Markdown, results only (the inputs are echoed by the caller)
+  std::vector<Figure> figures;
+};
+
+/// Runs the study of `c`. Throws walters::domain_error for inputs outside an equation's
+/// domain, walters::control::control_error (and std::runtime_error) for numerical failures.
+Outcome run_study(const Case& c);
+
+Outcome run_towed(const Case& c);
+Outcome run_planform(const Case& c);
+
+// Helpers for the studies.
+nlohmann::ordered_json rows_json(const Eigen::MatrixXd& m);
+nlohmann::ordered_json complex_json(const Eigen::VectorXcd& v);
+std::string markdown_matrix(const Eigen::MatrixXd& m, const std::vector<std::string>& row_names,
+                            const std::vector<std::string>& col_names);
+std::string num(double v, int digits = 6);
+
+} // namespace walters::cli
+
+namespace walters::cli {
+Schema towed_schema();
+Schema planform_schema();
+} // namespace walters::cli
