@@ -4,7 +4,7 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 
 set(WALTERS_CASES_DIR "${PROJECT_SOURCE_DIR}/validation/cases")
-add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp towed_study.cpp)
+add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp)
 target_include_directories(walters_case PUBLIC .)
 target_link_libraries(walters_case PUBLIC walters walters_audit_support tomlplusplus::tomlplusplus)
 target_compile_definitions(walters_case PUBLIC WALTERS_CASES_DIR="${WALTERS_CASES_DIR}")
@@ -22,3 +22,80 @@ add_custom_command(OUTPUT "${PROJECT_BINARY_DIR}/docs/generated/case-files.md"
   COMMAND walters_cli help --markdown-page "${PROJECT_BINARY_DIR}/docs/generated/case-files.md"
   DEPENDS walters_cli VERBATIM)
 add_custom_target(walters_case_reference DEPENDS "${PROJECT_BINARY_DIR}/docs/generated/case-files.md")
+if(TARGET docs)
+  add_dependencies(docs walters_case_reference)
+endif()
+
+# CLI tests (label `cli`): every shipped case through the command, compared with the audit's
+# own computed values bit for bit; each class of bad input; the exit statuses.
+if(WALTERS_BUILD_TESTS)
+  add_executable(walters_cli_compare tests/compare_audit.cpp)
+  target_link_libraries(walters_cli_compare PRIVATE nlohmann_json::nlohmann_json)
+  walters_set_warnings(walters_cli_compare)
+  set(cli_work "${PROJECT_BINARY_DIR}/ctest-cli")
+  foreach(study towed planform wake ring_wing)
+    add_test(NAME cli.case.${study}.run
+             COMMAND walters_cli run "${WALTERS_CASES_DIR}/${study}.toml" --out "${cli_work}/case-${study}")
+    set_tests_properties(cli.case.${study}.run PROPERTIES LABELS cli FIXTURES_SETUP cli_case_${study})
+    add_test(NAME cli.case.${study}.matches_audit
+             COMMAND walters_cli_compare ${study} "${cli_work}/case-${study}/result.json"
+                     "${PROJECT_BINARY_DIR}/ctest-audit/records")
+    set_tests_properties(cli.case.${study}.matches_audit PROPERTIES LABELS cli
+                         FIXTURES_REQUIRED "cli_case_${study};audit_records")
+  endforeach()
+
+  # walters_cli_test(NAME STATUS REGEX [BASE case FROM text TO text] [CASE file] [COMMAND c] [ARGS a|b] [WRITES])
+  function(walters_cli_test name status regex)
+    cmake_parse_arguments(T "WRITES" "BASE;FROM;TO;CASE;COMMAND;ARGS" "" ${ARGN})
+    set(defs -DWALTERS=$<TARGET_FILE:walters_cli> -DWORK=${cli_work}/${name} -DRC=${status} -DREGEX=${regex})
+    foreach(v BASE FROM TO CASE COMMAND ARGS)
+      if(DEFINED T_${v})
+        list(APPEND defs "-D${v}=${T_${v}}")
+      endif()
+    endforeach()
+    if(T_WRITES)
+      list(APPEND defs -DWRITES=ON)
+    endif()
+    add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/expect.cmake")
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+  endfunction()
+
+  set(towed "${WALTERS_CASES_DIR}/towed.toml")
+  set(planform "${WALTERS_CASES_DIR}/planform.toml")
+  # bad input: exit 1, the file, the line, the key, the rule and the value; nothing written
+  walters_cli_test(bad.syntax 1 "towed.toml:[0-9]+:[0-9]+: TOML syntax error" BASE ${towed} FROM "[flight]" TO "[flight")
+  walters_cli_test(bad.unknown_key 1 "towed.toml:[0-9]+: unknown key 'flight.sped_m_s' for study \"towed\" \\(did you mean 'flight.speed_m_s'\\?\\)"
+                   BASE ${towed} FROM "speed_m_s = 100" TO "sped_m_s = 100")
+  walters_cli_test(bad.missing_key 1 "towed.toml:[0-9]+: missing required key 'flight.lift_N'"
+                   BASE ${towed} FROM "lift_N = 1470" TO "")
+  walters_cli_test(bad.wrong_type 1 "towed.toml:[0-9]+: key 'mass.vehicle_kg' must be a number, got a string \"fifty\""
+                   BASE ${towed} FROM "vehicle_kg = 50" TO "vehicle_kg = \"fifty\"")
+  walters_cli_test(bad.non_finite 1 "towed.toml:[0-9]+: key 'mass.vehicle_kg' must be finite, got inf"
+                   BASE ${towed} FROM "vehicle_kg = 50" TO "vehicle_kg = inf")
+  walters_cli_test(bad.negative_mass 1 "towed.toml:[0-9]+: key 'mass.vehicle_kg' must be > 0, got -50"
+                   BASE ${towed} FROM "vehicle_kg = 50" TO "vehicle_kg = -50")
+  walters_cli_test(bad.aft_body_heavier 1 "key 'mass.aft_body_kg' must be < mass.vehicle_kg = 50"
+                   BASE ${towed} FROM "aft_body_kg = 25" TO "aft_body_kg = 60")
+  walters_cli_test(bad.flap_wider_than_chord 1 "planform.toml:[0-9]+: key 'surfaces.AHS.flap_chord_ft' must be < the tip chord 8.5 ft"
+                   BASE ${planform} FROM "mounting = \"full\"" TO "mounting = \"full\"\\nflap_chord_ft = 9")
+  walters_cli_test(bad.set_unknown_key 1 "--set spring.k_Nm=1000: unknown key 'spring.k_Nm' .*did you mean 'spring.k_N_m'"
+                   CASE ${towed} ARGS "--set|spring.k_Nm=1000")
+  walters_cli_test(bad.set_out_of_domain 1 "--set spring.k_N_m=-1: key 'spring.k_N_m' must be > 0, got -1"
+                   CASE ${towed} ARGS "--set|spring.k_N_m=1000,-1")
+  walters_cli_test(bad.check 1 "must be > 0, got -50" COMMAND check BASE ${towed} FROM "vehicle_kg = 50" TO "vehicle_kg = -50")
+  # usage errors: exit 2
+  walters_cli_test(usage.no_command 2 "A subcommand is required|subcommand" COMMAND none)
+  walters_cli_test(usage.no_out 2 "--out is required" COMMAND none ARGS "run|${towed}")
+  walters_cli_test(usage.unknown_option 2 "bogus" COMMAND check CASE ${towed} ARGS "--bogus")
+  walters_cli_test(usage.no_case_file 2 "no case file" CASE ${cli_work}/none.toml)
+  walters_cli_test(usage.two_sweeps 2 "only one --set may list several values" CASE ${towed}
+                   ARGS "--set|spring.k_N_m=1000,2000|--set|flight.speed_m_s=90,100")
+  walters_cli_test(usage.help_unknown_study 2 "no study \"towd\" \\(did you mean \"towed\"\\?\\)" COMMAND help ARGS towd)
+  # numerical failure: exit 3 (a fore ring too small to control the pitch: not stabilisable)
+  walters_cli_test(numerical.not_stabilisable 3 "numerical failure" CASE ${towed}
+                   ARGS "--set|fore_ring.radius_m=1e-12|--set|fore_ring.chord_m=1e-12")
+  # good runs
+  walters_cli_test(good.check 0 "valid case of study \"towed\"" COMMAND check CASE ${towed})
+  walters_cli_test(good.sweep 0 "wrote" CASE ${towed} ARGS "--set|spring.k_N_m=1000,2000,4000" WRITES)
+  walters_cli_test(good.help 0 "spring.k_N_m" COMMAND help ARGS towed)
+endif()

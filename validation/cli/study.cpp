@@ -7,7 +7,7 @@
 namespace walters::cli {
 
 const std::vector<Schema>& schemas() {
-  static const std::vector<Schema> all{planform_schema(), towed_schema()};
+  static const std::vector<Schema> all{planform_schema(), ring_wing_schema(), wake_schema(), towed_schema()};
   return all;
 }
 
@@ -15,6 +15,8 @@ Outcome run_study(const Case& c) {
   const std::string& s = c.schema().study;
   if (s == "towed") return run_towed(c);
   if (s == "planform") return run_planform(c);
+  if (s == "ring_wing") return run_ring_wing(c);
+  if (s == "wake") return run_wake(c);
   throw std::logic_error("no runner for study " + s);
 }
 

@@ -38,6 +38,8 @@ Outcome run_study(const Case& c);
 
 Outcome run_towed(const Case& c);
 Outcome run_planform(const Case& c);
+Outcome run_ring_wing(const Case& c);
+Outcome run_wake(const Case& c);
 
 // Helpers for the studies.
 nlohmann::ordered_json rows_json(const Eigen::MatrixXd& m);
@@ -51,4 +53,6 @@ std::string num(double v, int digits = 6);
 namespace walters::cli {
 Schema towed_schema();
 Schema planform_schema();
+Schema ring_wing_schema();
+Schema wake_schema();
 } // namespace walters::cli
