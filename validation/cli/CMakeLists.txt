@@ -91,9 +91,9 @@ if(WALTERS_BUILD_TESTS)
   walters_cli_test(usage.two_sweeps 2 "only one --set may list several values" CASE ${towed}
                    ARGS "--set|spring.k_N_m=1000,2000|--set|flight.speed_m_s=90,100")
   walters_cli_test(usage.help_unknown_study 2 "no study \"towd\" \\(did you mean \"towed\"\\?\\)" COMMAND help ARGS towd)
-  # numerical failure: exit 3 (a fore ring too small to control the pitch: not stabilisable)
-  walters_cli_test(numerical.not_stabilisable 3 "numerical failure" CASE ${towed}
-                   ARGS "--set|fore_ring.radius_m=1e-12|--set|fore_ring.chord_m=1e-12")
+  # numerical failure: exit 3 (a Bryson maximum so small that the LQR weight Q overflows)
+  walters_cli_test(numerical.lqr_weight_overflow 3 "numerical failure: Section 3.3.3 LQR: non-finite entry: Q\\(0,0\\) = inf"
+                   CASE ${towed} ARGS "--set|bryson.u_m_s=1e-200")
   # good runs
   walters_cli_test(good.check 0 "valid case of study \"towed\"" COMMAND check CASE ${towed})
   walters_cli_test(good.sweep 0 "wrote" CASE ${towed} ARGS "--set|spring.k_N_m=1000,2000,4000" WRITES)

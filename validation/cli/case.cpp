@@ -230,7 +230,7 @@ std::string Key::rule() const {
 }
 
 Key number(std::string name, std::string unit, Range range, std::optional<double> fallback, std::string doc) {
-  Key k{std::move(name), Type::number, std::move(unit), range, {}, std::nullopt, std::move(doc)};
+  Key k{std::move(name), Type::number, std::move(unit), range, {}, std::nullopt, std::move(doc), 1};
   if (fallback) {
     Value v;
     v.type = Type::number;
@@ -242,7 +242,7 @@ Key number(std::string name, std::string unit, Range range, std::optional<double
 }
 
 Key integer(std::string name, Range range, std::optional<std::int64_t> fallback, std::string doc) {
-  Key k{std::move(name), Type::integer, "-", range, {}, std::nullopt, std::move(doc)};
+  Key k{std::move(name), Type::integer, "-", range, {}, std::nullopt, std::move(doc), 1};
   if (fallback) {
     Value v;
     v.type = Type::integer;
@@ -254,7 +254,7 @@ Key integer(std::string name, Range range, std::optional<std::int64_t> fallback,
 }
 
 Key text(std::string name, std::vector<std::string> choices, std::optional<std::string> fallback, std::string doc) {
-  Key k{std::move(name), Type::text, "", {}, std::move(choices), std::nullopt, std::move(doc)};
+  Key k{std::move(name), Type::text, "", {}, std::move(choices), std::nullopt, std::move(doc), 1};
   if (fallback) {
     Value v;
     v.type = Type::text;
@@ -267,7 +267,7 @@ Key text(std::string name, std::vector<std::string> choices, std::optional<std::
 
 Key number_list(std::string name, std::string unit, Range range, std::optional<std::vector<double>> fallback,
                 std::string doc) {
-  Key k{std::move(name), Type::number_list, std::move(unit), range, {}, std::nullopt, std::move(doc)};
+  Key k{std::move(name), Type::number_list, std::move(unit), range, {}, std::nullopt, std::move(doc), 1};
   if (fallback) {
     Value v;
     v.type = Type::number_list;

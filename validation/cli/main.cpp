@@ -173,9 +173,9 @@ void write_outputs(const fs::path& out, const fs::path& case_file, const std::ve
       result["sweep"] = {{"key", sw.key}, {"values", nlohmann::ordered_json::array()}};
       result["runs"] = nlohmann::ordered_json::array();
       for (std::size_t i = 0; i < cases.size(); ++i) {
-        result["sweep"]["values"].push_back(cases[i].value(sw.key).show());
         nlohmann::ordered_json run;
         run["inputs"] = inputs_json(cases[i]);
+        result["sweep"]["values"].push_back(run["inputs"][sw.key]["value"]);
         for (const auto& [k, v] : outcomes[i].result.items()) run[k] = v;
         result["runs"].push_back(run);
       }
@@ -268,7 +268,7 @@ int run(const fs::path& case_file, const std::vector<std::string>& sets, const f
       } catch (const walters::control::control_error& e) {
         std::cerr << (tty ? "\n" : "") << "walters: " << case_file.string()
                   << (sw.key.empty() ? "" : " (" + sw.key + " = " + cases[i].value(sw.key).show() + ")")
-                  << ": numerical failure (" << e.reference() << ", " << e.condition() << "): " << e.what()
+                  << ": numerical failure: " << e.what()
                   << "\nwalters: nothing written\n";
         return exit_numerical;
       }

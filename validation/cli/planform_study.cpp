@@ -73,7 +73,7 @@ Outcome run_planform(const Case& c) {
                    "|---|---|---|---|---|---|---|---|---|---|\n";
   Figure fig{"lift_curve_slope", "Lift-curve slope against aspect ratio, Eq. (3.1), the surfaces marked",
              {"AR", "Eq. (3.1)", "surface AR", "surface Eq. (3.1)", "surface lifting line", "surface VLM"}, {}, 0,
-             {1, 3, 4, 5}, "set xlabel 'aspect ratio AR'\nset ylabel 'lift-curve slope (1/rad)'\nset key right bottom", "lp"};
+             {1, 3, 4, 5}, "set xlabel 'aspect ratio AR'\nset ylabel 'lift-curve slope (1/rad)'\nset key right bottom", "lp", {}};
   const double nan = std::nan("");
   double ar_max = 0.0;
   for (const auto& n : c.instances("surfaces")) {

@@ -61,7 +61,7 @@ Outcome run_ring_wing(const Case& c) {
   const int n = static_cast<int>(c.integer("sweep.points"));
   Figure f{"ring_wing_cl", "Ring wing lift coefficient against angle of attack",
            {"alpha_deg", "strip theory", "lifting line", "alternate lifting line", "measured alpha_deg", "measured C_L"},
-           {}, 0, {1, 2, 3, 5}, "set xlabel 'angle of attack (deg)'\nset ylabel 'C_L'\nset key top left"};
+           {}, 0, {1, 2, 3, 5}, "set xlabel 'angle of attack (deg)'\nset ylabel 'C_L'\nset key top left", "l", {}};
   f.y_x = {0, 0, 0, 4};
   const double nan = std::nan("");
   for (int i = 0; i < n; ++i) {

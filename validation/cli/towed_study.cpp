@@ -199,7 +199,7 @@ Outcome run_towed(const Case& c) {
              "eta_xi_omega", "eta_xi_zeta", "eta_xi_peak_dB"},
             {}, 0, {2, 5, 8},
             "set xlabel 'spring stiffness k (N m)'\nset ylabel 'damping ratio of the flexible mode'\nset key top left",
-            "lp"};
+            "lp", {}};
   std::string md_table = "| k (N m) | open ω (rad/s) | open ζ | η only ω | η only ζ | η only peak (dB) | η, ξ ω | η, ξ ζ | η, ξ peak (dB) |\n"
                          "|---|---|---|---|---|---|---|---|---|\n";
   for (double k : ks) {
@@ -230,7 +230,7 @@ Outcome run_towed(const Case& c) {
   const Eigen::VectorXcd h2 = gust_to_w_response(d_both.A_closed, s.L, omega);
   Figure fg{"gust_response", "Towed vehicle gust response w/w_F (Figures 5-18 to 5-20)",
             {"omega_rad_s", "open_loop_dB", "eta_only_dB", "eta_xi_dB"}, {}, 0, {1, 2, 3},
-            "set logscale x\nset xlabel 'frequency (rad/s)'\nset ylabel '|w/w_F| (dB)'\nset key bottom left"};
+            "set logscale x\nset xlabel 'frequency (rad/s)'\nset ylabel '|w/w_F| (dB)'\nset key bottom left", "l", {}};
   for (Eigen::Index j = 0; j < omega.size(); ++j)
     fg.rows.push_back({omega(j), walters::control::magnitude_db(h0(j)), walters::control::magnitude_db(h1(j)),
                        walters::control::magnitude_db(h2(j))});

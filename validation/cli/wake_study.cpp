@@ -77,7 +77,7 @@ Outcome run_wake(const Case& c) {
   o.result["theta_end_closed_form_rad"] = th_closed;
   o.result["arc_travel_end_ft"] = a0 * th_end;
   Figure f{"vortex_path", "Angle travelled by the trailing vortex round the body, Eq. (3.31)",
-           {"x_ft", "theta_rad", "arc_travel_ft"}, {}, 0, {1}, "set xlabel 'x (ft)'\nset ylabel 'theta (rad)'\nset key top left"};
+           {"x_ft", "theta_rad", "arc_travel_ft"}, {}, 0, {1}, "set xlabel 'x (ft)'\nset ylabel 'theta (rad)'\nset key top left", "l", {}};
   const int n = static_cast<int>(c.integer("path.points"));
   nlohmann::ordered_json path = nlohmann::ordered_json::array();
   for (int i = 0; i < n; ++i) {
