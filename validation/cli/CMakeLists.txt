@@ -4,7 +4,7 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 
 set(WALTERS_CASES_DIR "${PROJECT_SOURCE_DIR}/validation/cases")
-add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp)
+add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp maglev_study.cpp)
 target_include_directories(walters_case PUBLIC .)
 target_link_libraries(walters_case PUBLIC walters walters_audit_support tomlplusplus::tomlplusplus)
 target_compile_definitions(walters_case PUBLIC WALTERS_CASES_DIR="${WALTERS_CASES_DIR}")
@@ -33,9 +33,13 @@ if(WALTERS_BUILD_TESTS)
   target_link_libraries(walters_cli_compare PRIVATE nlohmann_json::nlohmann_json)
   walters_set_warnings(walters_cli_compare)
   set(cli_work "${PROJECT_BINARY_DIR}/ctest-cli")
-  foreach(study towed planform wake ring_wing)
+  foreach(study towed planform wake ring_wing maglev)
+    set(extra "")
+    if(study STREQUAL "maglev") # the audit's suspension frequencies are those of the rigid 6-DOF model
+      set(extra --set design.model=rigid)
+    endif()
     add_test(NAME cli.case.${study}.run
-             COMMAND walters_cli run "${WALTERS_CASES_DIR}/${study}.toml" --out "${cli_work}/case-${study}")
+             COMMAND walters_cli run "${WALTERS_CASES_DIR}/${study}.toml" ${extra} --out "${cli_work}/case-${study}")
     set_tests_properties(cli.case.${study}.run PROPERTIES LABELS cli FIXTURES_SETUP cli_case_${study})
     add_test(NAME cli.case.${study}.matches_audit
              COMMAND walters_cli_compare ${study} "${cli_work}/case-${study}/result.json"

@@ -365,6 +365,9 @@ int main(int argc, char** argv) {
            "Exit status: 0 done, 1 bad input (nothing written), 2 usage error, 3 numerical failure.\n\n"
            "Every result.json starts with `study`, `case_file` and `inputs` (each key: `value`, `unit`, "
            "`from` = file, default or --set). Infinite margins are written as null.\n\n"
+           "The shipped cases (`validation/cases/*.toml`) hold the thesis's inputs and are read by the "
+           "validation programs too; the ctest tests `cli.case.*.matches_audit` check that a run reproduces "
+           "the audit's computed values bit for bit. \n\n"
         << walters::cli::key_reference_markdown();
     return out ? 0 : exit_usage;
   }

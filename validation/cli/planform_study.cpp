@@ -23,7 +23,7 @@ Schema planform_schema() {
   s.title = "lifting surfaces: area, aspect ratio, lift slope, lift location, flaps";
   s.reference = "Section 3.2.1, Eqs. (3.1)-(3.15), Table 5.1";
   s.keys = {
-      number("surfaces.*.root_chord_ft", "ft", positive(), std::nullopt, "root chord c_r of surface *"),
+      number("surfaces.*.root_chord_ft", "ft", positive(), std::nullopt, "root chord c_r of the surface"),
       number("surfaces.*.tip_chord_ft", "ft", positive(), std::nullopt, "tip chord c_t (<= c_r; = c_r for a rectangle)"),
       number("surfaces.*.span_ft", "ft", positive(), std::nullopt,
              "spanwise length as printed in Table 5.1: the panel's semi-span s (half) or whole span b (full)"),

@@ -76,9 +76,15 @@ Outcome run_ring_wing(const Case& c) {
     if (!std::filesystem::exists(p))
       throw CaseError({c.where("measured.file") + " must name an existing file, got \"" + file + "\" (" + p.string() + ")"});
     const walters::data::Table t(p);
+    bool has_ar = true;
+    try {
+      if (t.size() > 0) (void)t.text(0, "aspect_ratio");
+    } catch (const std::runtime_error&) {
+      has_ar = false;
+    }
     for (std::size_t i = 0; i < t.size(); ++i) {
       // A file of several rings (column aspect_ratio, 4 digits): the rows of this ring only.
-      if (t.has_column("aspect_ratio") && std::abs(t.number(i, "aspect_ratio") - ar) > 5e-4 * std::max(1.0, ar)) continue;
+      if (has_ar && std::abs(t.number(i, "aspect_ratio") - ar) > 5e-4 * std::max(1.0, ar)) continue;
       f.rows.push_back({nan, nan, nan, nan, t.number(i, "alpha_deg"), t.number(i, "cl")});
       ++measured;
     }

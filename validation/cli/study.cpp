@@ -7,7 +7,8 @@
 namespace walters::cli {
 
 const std::vector<Schema>& schemas() {
-  static const std::vector<Schema> all{planform_schema(), ring_wing_schema(), wake_schema(), towed_schema()};
+  static const std::vector<Schema> all{planform_schema(), ring_wing_schema(), wake_schema(), towed_schema(),
+                                       maglev_schema()};
   return all;
 }
 
@@ -17,6 +18,7 @@ Outcome run_study(const Case& c) {
   if (s == "planform") return run_planform(c);
   if (s == "ring_wing") return run_ring_wing(c);
   if (s == "wake") return run_wake(c);
+  if (s == "maglev") return run_maglev(c);
   throw std::logic_error("no runner for study " + s);
 }
 

@@ -40,6 +40,7 @@ Outcome run_towed(const Case& c);
 Outcome run_planform(const Case& c);
 Outcome run_ring_wing(const Case& c);
 Outcome run_wake(const Case& c);
+Outcome run_maglev(const Case& c);
 
 // Helpers for the studies.
 nlohmann::ordered_json rows_json(const Eigen::MatrixXd& m);
@@ -55,4 +56,5 @@ Schema towed_schema();
 Schema planform_schema();
 Schema ring_wing_schema();
 Schema wake_schema();
+Schema maglev_schema();
 } // namespace walters::cli

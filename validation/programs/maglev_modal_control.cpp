@@ -1,12 +1,13 @@
 // Section 3.3.2, Chapter 4 and Section 5.1.3: the Magneplane maglev vehicle with a flexible
 // longitudinal mode, its LQR modal control and the Bode and step-response comparisons.
 //
-// Inputs: validation/data/maglev_parameters.tsv. The thesis does not print the vehicle
+// Inputs: validation/cases/maglev.toml. The thesis does not print the vehicle
 // parameters (they come from its ref. [4]); every value there carries its source, and the
 // conclusions are swept over the most uncertain ones below. Printed items:
 // validation/ledger/maglev_modal_control.tsv. Errata: docs/errata.md (E-MAGLEV-*).
 
 #include "audit.hpp"
+#include "maglev_case.hpp"
 #include "tsv.hpp"
 
 #include "walters/control/bryson.hpp"
@@ -41,9 +42,8 @@ struct Setup {
 };
 
 Setup load() {
-  const walters::data::Table t(WALTERS_VALIDATION_DATA_DIR "/maglev_parameters.tsv");
   Setup s;
-  for (std::size_t i = 0; i < t.size(); ++i) s.v[t.text(i, "name")] = t.number(i, "value");
+  s.v = walters::cli::maglev_values(walters::cli::load_case(WALTERS_CASES_DIR "/maglev.toml"));
   auto& p = s.p;
   auto g = [&](const char* k) { return s.v.at(k); };
   p.mass = g("mass");

@@ -34,11 +34,6 @@ public:
   }
 
   [[nodiscard]] std::size_t size() const { return rows_.size(); }
-  [[nodiscard]] bool has_column(const std::string& column) const {
-    for (const auto& c : columns_)
-      if (c == column) return true;
-    return false;
-  }
   [[nodiscard]] const std::string& text(std::size_t row, const std::string& column) const {
     return rows_.at(row).at(index(column));
   }

@@ -4,11 +4,14 @@
 // STUDY towed: A, B, L entries and the derived geometry/aerodynamics against the records of
 // towed_vehicle; planform: S, AR, C_La of every surface against the records of table_5_1;
 // wake: Gamma0, a0 and theta at the box wing against vortex_path; ring_wing: the alternate
-// lifting-line slope at AR = 1 against annular_wing.
+// lifting-line slope at AR = 1 against annular_wing; maglev (rigid model): the open-loop heave
+// and pitch frequencies against maglev_modal_control.
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstring>
+#include <numbers>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -84,6 +87,11 @@ int main(int argc, char** argv) {
   } else if (study == "ring_wing") {
     load("annular_wing");
     same("S3.2.2/cmp/closest/AR1", result["CLa_per_rad"]["alternate"]);
+  } else if (study == "maglev") { // run with design.model = "rigid"
+    load("maglev_modal_control");
+    const double two_pi = 2.0 * std::numbers::pi;
+    same("S5.1.3/rigid-heave-frequency", std::sqrt(-result["A"][1][0].get<double>()) / two_pi);
+    same("S5.1.3/rigid-pitch-frequency", std::sqrt(-result["A"][3][2].get<double>()) / two_pi);
   } else {
     std::cerr << "unknown study " << study << "\n";
     return 2;
