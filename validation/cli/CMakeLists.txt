@@ -82,6 +82,8 @@ if(WALTERS_BUILD_TESTS)
                    BASE ${towed} FROM "aft_body_kg = 25" TO "aft_body_kg = 60")
   walters_cli_test(bad.flap_wider_than_chord 1 "planform.toml:[0-9]+: key 'surfaces.AHS.flap_chord_ft' must be < the tip chord 8.5 ft"
                    BASE ${planform} FROM "mounting = \"full\"" TO "mounting = \"full\"\\nflap_chord_ft = 9")
+  walters_cli_test(bad.gap_closes 1 "maglev.toml:[0-9]+: key 'vehicle.nominal_gap_ft' must be > 0, got -0.5"
+                   BASE ${WALTERS_CASES_DIR}/maglev.toml FROM "nominal_gap_ft = 0.5" TO "nominal_gap_ft = -0.5")
   walters_cli_test(bad.set_unknown_key 1 "--set spring.k_Nm=1000: unknown key 'spring.k_Nm' .*did you mean 'spring.k_N_m'"
                    CASE ${towed} ARGS "--set|spring.k_Nm=1000")
   walters_cli_test(bad.set_out_of_domain 1 "--set spring.k_N_m=-1: key 'spring.k_N_m' must be > 0, got -1"
@@ -95,7 +97,11 @@ if(WALTERS_BUILD_TESTS)
   walters_cli_test(usage.two_sweeps 2 "only one --set may list several values" CASE ${towed}
                    ARGS "--set|spring.k_N_m=1000,2000|--set|flight.speed_m_s=90,100")
   walters_cli_test(usage.help_unknown_study 2 "no study \"towd\" \\(did you mean \"towed\"\\?\\)" COMMAND help ARGS towd)
-  # numerical failure: exit 3 (a Bryson maximum so small that the LQR weight Q overflows)
+  # numerical failure: exit 3 (surfaces that make no lift: not stabilisable; a Bryson maximum so
+  # small that the LQR weight Q overflows)
+  set(maglev "${WALTERS_CASES_DIR}/maglev.toml")
+  walters_cli_test(numerical.not_stabilisable 3 "numerical failure: Section 3.3.3 CARE: \\(A, B\\) not stabilisable"
+                   CASE ${maglev} ARGS "--set|vehicle.lift_slope_per_rad=1e-12")
   walters_cli_test(numerical.lqr_weight_overflow 3 "numerical failure: Section 3.3.3 LQR: non-finite entry: Q\\(0,0\\) = inf"
                    CASE ${towed} ARGS "--set|bryson.u_m_s=1e-200")
   # good runs
