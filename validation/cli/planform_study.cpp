@@ -21,7 +21,7 @@ Schema planform_schema() {
   Schema s;
   s.study = "planform";
   s.title = "lifting surfaces: area, aspect ratio, lift slope, lift location, flaps";
-  s.reference = "Section 3.2.1, Eqs. (3.1)-(3.15), Table 5.1";
+  s.reference = "Section 3.2.1, Eqs. (3.1)-(3.15), (3.35)-(3.36), Table 5.1";
   s.keys = {
       number("surfaces.*.root_chord_ft", "ft", positive(), std::nullopt, "root chord c_r of the surface"),
       number("surfaces.*.tip_chord_ft", "ft", positive(), std::nullopt, "tip chord c_t (<= c_r; = c_r for a rectangle)"),
@@ -55,7 +55,7 @@ Schema planform_schema() {
                     " (taper ratio in (0, 1], Eq. (3.12)), got " + num(ct));
       if (cf >= std::min(cr, ct))
         p.push_back(c.where(k + "flap_chord_ft") + " must be < the tip chord " + num(std::min(cr, ct)) +
-                    " ft (a flap narrower than the chord, Eq. (3.16)), got " + num(cf));
+                    " ft (a flap narrower than the chord, Eq. (3.35)), got " + num(cf));
     }
     return p;
   };

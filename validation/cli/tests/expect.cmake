@@ -2,7 +2,7 @@
 # `walters` command, and check its exit status, its message and that nothing was written.
 #   -DWALTERS=<exe> -DWORK=<dir> -DRC=<expected status> -DREGEX=<stderr/stdout regex>
 #   [-DBASE=<case> -DFROM=<text> -DTO=<text>] [-DARGS=<|-separated arguments after the case file>]
-#   [-DCOMMAND=run|check|help|none] [-DCASE=<case used as is>] [-DWRITES=ON]
+#   [-DMODE=run|check|help|none] [-DCASE=<case used as is>] [-DWRITES=ON]
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 string(REPLACE "|" ";" ARGS "${ARGS}")
@@ -20,18 +20,18 @@ if(DEFINED BASE)
   set(CASE "${WORK}/${name}")
   file(WRITE "${CASE}" "${text}")
 endif()
-if(NOT DEFINED COMMAND)
-  set(COMMAND run)
+if(NOT DEFINED MODE)
+  set(MODE run)
 endif()
 set(out "${WORK}/out")
-if(COMMAND STREQUAL "none")
+if(MODE STREQUAL "none")
   set(cmd "${WALTERS}" ${ARGS})
-elseif(COMMAND STREQUAL "run")
+elseif(MODE STREQUAL "run")
   set(cmd "${WALTERS}" run "${CASE}" ${ARGS} --out "${out}")
-elseif(COMMAND STREQUAL "help")
+elseif(MODE STREQUAL "help")
   set(cmd "${WALTERS}" help ${ARGS})
 else()
-  set(cmd "${WALTERS}" ${COMMAND} "${CASE}" ${ARGS})
+  set(cmd "${WALTERS}" ${MODE} "${CASE}" ${ARGS})
 endif()
 execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
 message(STATUS "command: ${cmd}\nstatus: ${rc}\nstdout:\n${stdout}\nstderr:\n${stderr}")
