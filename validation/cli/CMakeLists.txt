@@ -22,9 +22,13 @@ add_custom_command(OUTPUT "${PROJECT_BINARY_DIR}/docs/generated/case-files.md"
   COMMAND walters_cli help --markdown-page "${PROJECT_BINARY_DIR}/docs/generated/case-files.md"
   DEPENDS walters_cli VERBATIM)
 add_custom_target(walters_case_reference DEPENDS "${PROJECT_BINARY_DIR}/docs/generated/case-files.md")
-if(TARGET docs)
-  add_dependencies(docs walters_case_reference)
-endif()
+# docs/ is added after validation/: hook the page into the docs target once it exists.
+function(walters_case_reference_for_docs)
+  if(TARGET docs)
+    add_dependencies(docs walters_case_reference)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL walters_case_reference_for_docs)
 
 # CLI tests (label `cli`): every shipped case through the command, compared with the audit's
 # own computed values bit for bit; each class of bad input; the exit statuses.
