@@ -420,11 +420,39 @@ Case load_case(const std::filesystem::path& file, const std::vector<Override>& o
       found[leaf.name] = *v;
     }
   }
-  // A table where a value is expected (e.g. [flight.speed_m_s]) is a wrong type.
-  for (const auto& [name, node] : tables)
-    if (const Key* key = schema->find(name))
-      problems.push_back(fname + ":" + std::to_string(node->source().begin.line) + ": key '" + name + "' must be " +
-                         key->type_name() + ", got a table");
+  // A table where a value is expected (e.g. [flight.speed_m_s]) is a wrong type; a table no
+  // key lives in (e.g. an empty [fligth]) is unknown.
+  for (const auto& [name, node] : tables) {
+    const std::string where = fname + ":" + std::to_string(node->source().begin.line) + ": ";
+    if (const Key* key = schema->find(name)) {
+      problems.push_back(where + "key '" + name + "' must be " + key->type_name() + ", got a table");
+      continue;
+    }
+    const auto depth = segments(name).size();
+    const bool known = std::any_of(schema->keys.begin(), schema->keys.end(), [&](const Key& k) {
+      const auto seg = segments(k.name);
+      if (seg.size() <= depth) return false;
+      std::string prefix;
+      for (std::size_t i = 0; i < depth; ++i) prefix += (i ? "." : "") + seg[i];
+      return matches(prefix, name);
+    });
+    const bool reported = std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
+      return p.find("unknown key '" + name + ".") != std::string::npos;
+    });
+    if (!known && !reported) {
+      std::vector<std::string> tnames;
+      for (const auto& k : schema->keys) {
+        const auto seg = segments(instantiate(k.name, name));
+        if (seg.size() > depth) {
+          std::string prefix;
+          for (std::size_t i = 0; i < depth; ++i) prefix += (i ? "." : "") + seg[i];
+          tnames.push_back(prefix);
+        }
+      }
+      problems.push_back(where + "unknown table [" + name + "] for study \"" + study + "\" (did you mean [" +
+                         nearest(name, tnames) + "]?)");
+    }
+  }
 
   // Overrides.
   for (const auto& o : overrides) {
