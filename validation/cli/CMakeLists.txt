@@ -74,6 +74,8 @@ if(WALTERS_BUILD_TESTS)
   walters_cli_test(bad.syntax 1 "towed.toml:[0-9]+:[0-9]+: TOML syntax error" BASE ${towed} FROM "[flight]" TO "[flight")
   walters_cli_test(bad.unknown_key 1 "towed.toml:[0-9]+: unknown key 'flight.sped_m_s' for study \"towed\" \\(did you mean 'flight.speed_m_s'\\?\\)"
                    BASE ${towed} FROM "speed_m_s = 100" TO "sped_m_s = 100")
+  walters_cli_test(bad.unknown_table 1 "towed.toml:[0-9]+: unknown table \\[fligth\\] for study \"towed\" \\(did you mean \\[flight\\]\\?\\)"
+                   BASE ${towed} FROM "[flexible_mode_table]" TO "[fligth]\\n[flexible_mode_table]")
   walters_cli_test(bad.missing_key 1 "towed.toml:[0-9]+: missing required key 'flight.lift_N'"
                    BASE ${towed} FROM "lift_N = 1470" TO "")
   walters_cli_test(bad.wrong_type 1 "towed.toml:[0-9]+: key 'mass.vehicle_kg' must be a number, got a string \"fifty\""
