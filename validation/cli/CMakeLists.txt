@@ -3,15 +3,16 @@
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 
-set(WALTERS_CASES_DIR "${PROJECT_SOURCE_DIR}/validation/cases")
+set(WALTERS_CASES_DIR "${PROJECT_SOURCE_DIR}/validation/cases") # also a definition of walters_audit_support
 add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp maglev_study.cpp)
 target_include_directories(walters_case PUBLIC .)
 target_link_libraries(walters_case PUBLIC walters walters_audit_support tomlplusplus::tomlplusplus)
-target_compile_definitions(walters_case PUBLIC WALTERS_CASES_DIR="${WALTERS_CASES_DIR}")
+target_precompile_headers(walters_case REUSE_FROM walters_audit_support)
 walters_set_warnings(walters_case)
 
 add_executable(walters_cli main.cpp)
 target_link_libraries(walters_cli PRIVATE walters_case CLI11::CLI11)
+target_precompile_headers(walters_cli REUSE_FROM walters_audit_support)
 set_target_properties(walters_cli PROPERTIES OUTPUT_NAME walters RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 walters_set_warnings(walters_cli)
 install(TARGETS walters_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
