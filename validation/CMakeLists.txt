@@ -18,7 +18,8 @@ target_compile_definitions(walters_audit_support PUBLIC
   WALTERS_ITEMS_TSV="${WALTERS_ITEMS_TSV}"
   WALTERS_ERRATA_TSV="${WALTERS_ERRATA_TSV}"
   WALTERS_DEFAULT_AUDIT_DIR="${WALTERS_AUDIT_DIR}"
-  WALTERS_VALIDATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  WALTERS_VALIDATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  WALTERS_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/cases")
 walters_set_warnings(walters_audit_support)
 # Eigen, nlohmann-json and the audit session parsed once for every validation program.
 target_precompile_headers(walters_audit_support PRIVATE <Eigen/Dense> <nlohmann/json.hpp>
@@ -29,6 +30,8 @@ target_link_libraries(walters_audit_runner PRIVATE walters_audit_support)
 target_precompile_headers(walters_audit_runner REUSE_FROM walters_audit_support)
 walters_set_warnings(walters_audit_runner)
 
+add_subdirectory(cli) # the `walters` command and the case files the programs read
+
 file(GLOB WALTERS_VALIDATION_PROGRAMS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/programs/*.cpp")
 set(audit_commands "")
 set(audit_programs "")
@@ -37,7 +40,7 @@ foreach(source IN LISTS WALTERS_VALIDATION_PROGRAMS)
   get_filename_component(name "${source}" NAME_WE)
   set(target walters_validate_${name})
   add_executable(${target} "${source}")
-  target_link_libraries(${target} PRIVATE walters_audit_support)
+  target_link_libraries(${target} PRIVATE walters_audit_support walters_case)
   target_precompile_headers(${target} REUSE_FROM walters_audit_support)
   walters_set_warnings(${target})
   list(APPEND audit_programs ${target})
