@@ -109,7 +109,8 @@ if(WALTERS_BUILD_TESTS)
   set(maglev "${WALTERS_CASES_DIR}/maglev.toml")
   walters_cli_test(numerical.not_stabilisable 3 "numerical failure: Section 3.3.3 CARE: \\(A, B\\) not stabilisable"
                    CASE ${maglev} ARGS "--set|vehicle.lift_slope_per_rad=1e-12")
-  walters_cli_test(numerical.lqr_weight_overflow 3 "numerical failure: Section 3.3.3 LQR: non-finite entry: Q\\(0,0\\) = inf"
+  # (since issue 11 the Bryson weights themselves reject the overflow: a domain error, exit 1)
+  walters_cli_test(numerical.lqr_weight_overflow 1 "Section 3.3.3 Bryson weights: Q = C' diag\\(1/y_max\\^2\\) C must be finite \\(the inputs overflow it\\)"
                    CASE ${towed} ARGS "--set|bryson.u_m_s=1e-200")
   # good runs
   walters_cli_test(good.check 0 "valid case of study \"towed\"" MODE check CASE ${towed})

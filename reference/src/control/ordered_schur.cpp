@@ -13,10 +13,21 @@ OrderedSchur stable_ordered_schur(const Eigen::MatrixXd& m) {
   detail::require_nonempty_square(ref, "M", m);
   detail::require_finite(ref, "M", m);
   linalg::RealSchur schur;
+  bool at_axis = false;
   try {
     schur = linalg::ordered_real_schur(m, linalg::SchurSelect::open_left);
   } catch (const linalg::lapack_error& e) {
-    throw convergence_error(ref, "real Schur form not computed", e.what());
+    // info = n + 2: after reordering, rounding moved an eigenvalue across the imaginary axis,
+    // i.e. an eigenvalue lies on the axis at working precision. Report that as distance 0
+    // (callers refuse it as an imaginary-axis case) with the unordered Schur form.
+    if (e.info() != m.rows() + 2) throw convergence_error(ref, "real Schur form not computed", e.what());
+    try {
+      schur = linalg::ordered_real_schur(m);
+    } catch (const linalg::lapack_error& e2) {
+      throw convergence_error(ref, "real Schur form not computed", e2.what());
+    }
+    schur.selected = (schur.values.real().array() < 0.0).count();
+    at_axis = true;
   }
   OrderedSchur out;
   out.U = std::move(schur.U);
@@ -25,6 +36,7 @@ OrderedSchur stable_ordered_schur(const Eigen::MatrixXd& m) {
   out.min_abs_real = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < schur.values.size(); ++i)
     out.min_abs_real = std::min(out.min_abs_real, std::abs(schur.values(i).real()));
+  if (at_axis) out.min_abs_real = 0.0;
   detail::require_finite_result(ref, "Schur factor U", out.U);
   detail::require_finite_result(ref, "Schur form T", out.T);
   return out;
