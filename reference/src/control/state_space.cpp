@@ -59,7 +59,12 @@ StateSpace close_loop(const StateSpace& plant, const StateSpace& controller, Eig
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(ill);
   if (!lu.isInvertible() || lu.rcond() < 1e-12)
     throw convergence_error(ref, "ill-posed loop", "I - D_K D_22 is singular (rcond " + detail::fmt(lu.rcond()) + ")");
-  const Eigen::MatrixXd ux = lu.solve(dk * cy), uk = lu.solve(controller.C), uw = lu.solve(dk * dyw);
+  // Eigen's LU solve binds a reference to the data of an empty right-hand side (UB for a
+  // static controller with no states, or no disturbance inputs): solve only non-empty ones.
+  const auto solve = [&](const Eigen::MatrixXd& rhs) {
+    return rhs.size() == 0 ? Eigen::MatrixXd(Eigen::MatrixXd::Zero(mu, rhs.cols())) : Eigen::MatrixXd(lu.solve(rhs));
+  };
+  const Eigen::MatrixXd ux = solve(dk * cy), uk = solve(controller.C), uw = solve(dk * dyw);
   const Eigen::MatrixXd yx = cy + dyu * ux, yk = dyu * uk, yw = dyw + dyu * uw;
   StateSpace out;
   out.A.resize(n + nk, n + nk);
