@@ -1,9 +1,9 @@
 #pragma once
-// Inputs of the maglev validation programs: the parameters of
-// validation/data/maglev_parameters.tsv (mostly project choices; every row states its source)
-// and the Bryson maxima listed there. The same reading as maglev_modal_control.cpp's load().
+// Inputs of the maglev validation programs: the parameters of the shipped case
+// validation/cases/maglev.toml (mostly project choices; each key states its source) and the
+// Bryson maxima listed there. The same reading as maglev_modal_control.cpp's load().
 
-#include "tsv.hpp"
+#include "maglev_case.hpp"
 
 #include "walters/maglev/maglev_parameters.hpp"
 
@@ -19,9 +19,8 @@ struct Setup {
 };
 
 inline Setup load() {
-  const walters::data::Table t(WALTERS_VALIDATION_DATA_DIR "/maglev_parameters.tsv");
   Setup s;
-  for (std::size_t i = 0; i < t.size(); ++i) s.v[t.text(i, "name")] = t.number(i, "value");
+  s.v = walters::cli::maglev_values(walters::cli::load_case(WALTERS_CASES_DIR "/maglev.toml"));
   auto& p = s.p;
   auto g = [&](const char* k) { return s.v.at(k); };
   p.mass = g("mass");
