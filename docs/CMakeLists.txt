@@ -87,7 +87,8 @@ add_custom_target(docs
   # An older build tree may hold html/mathjax as a symlink into the system: remove the link only.
   COMMAND ${CMAKE_COMMAND} -E rm -rf "${html}/mathjax"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${html}/mathjax"
-  COMMAND ${DOXYGEN_EXECUTABLE} "${WALTERS_DOCS_OUT}/Doxyfile"
+  COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOXYFILE=${WALTERS_DOCS_OUT}/Doxyfile
+          -DLOG=${WALTERS_DOCS_OUT}/doxygen-warnings.log -P "${PROJECT_SOURCE_DIR}/cmake/RunDoxygen.cmake"
   COMMAND ${CMAKE_COMMAND} -E copy "${WALTERS_MATHJAX_DIR}/MathJax.js" "${html}/mathjax/"
   COMMAND ${CMAKE_COMMAND} -E copy_directory "${WALTERS_MATHJAX_DIR}/extensions" "${html}/mathjax/extensions"
   COMMAND ${CMAKE_COMMAND} -E copy_directory "${WALTERS_MATHJAX_DIR}/jax/input/TeX" "${html}/mathjax/jax/input/TeX"
