@@ -28,8 +28,19 @@
 namespace walters::control {
 
 /// Generalised plant of \f$H_\infty\f$ synthesis (see the file description).
+/// \f$\dot x = Ax + B_1 w + B_2 u,\; z = C_1 x + D_{11} w + D_{12} u,\;
+/// y = C_2 x + D_{21} w + D_{22} u\f$: \f$w\f$ disturbances, \f$u\f$ controls, \f$z\f$
+/// penalised outputs, \f$y\f$ measurements.
 struct GeneralizedPlant {
-  Eigen::MatrixXd A, B1, B2, C1, C2, D11, D12, D21, D22;
+  Eigen::MatrixXd A;   ///< state matrix, n x n
+  Eigen::MatrixXd B1;  ///< disturbance input, n x (number of w)
+  Eigen::MatrixXd B2;  ///< control input, n x (number of u)
+  Eigen::MatrixXd C1;  ///< penalised output, (number of z) x n
+  Eigen::MatrixXd C2;  ///< measurement, (number of y) x n
+  Eigen::MatrixXd D11; ///< feedthrough w to z
+  Eigen::MatrixXd D12; ///< feedthrough u to z
+  Eigen::MatrixXd D21; ///< feedthrough w to y
+  Eigen::MatrixXd D22; ///< feedthrough u to y
 };
 
 /// Result of hinf_synthesis() and hinf_controller().
