@@ -28,9 +28,13 @@ endfunction()
 # run. Only for optimised builds; a Debug build keeps its own flags.
 set(WALTERS_TEST_OPTIMISATION "-O1" CACHE STRING
     "Optimisation flag for unit tests and derivation checks in optimised builds")
+# At -O1, GCC 12 reports -Wmaybe-uninitialized false positives inside Eigen's DenseStorage
+# wherever a comma-initialised matrix ((MatrixXd(2, 2) << ...).finished()) is copied; tests
+# build hundreds of such literals. The library and the validation programs keep the warning.
 function(walters_set_test_optimisation target)
   target_compile_options(${target} PRIVATE
-    $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:${WALTERS_TEST_OPTIMISATION}>)
+    $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:${WALTERS_TEST_OPTIMISATION}>
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endfunction()
 
 # walters_add_boost_test_program(<target> <ctest prefix> <label> <source>...): one Boost.Test

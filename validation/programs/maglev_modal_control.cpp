@@ -382,8 +382,14 @@ int main(int argc, char** argv) {
     for (const auto& [f, name] : {std::pair{2.5, "fig_5-15"}, std::pair{0.75, "fig_5-16"}}) {
       rows.clear();
       for (Eigen::Index i = 0; i < fgrid.size(); ++i) rows.push_back({fgrid(i), b_no[f](i), b_with[f](i), bode_rigid(i)});
-      audit.figure(name, std::string(name == std::string("fig_5-15") ? "Figure 5-15" : "Figure 5-16") +
-                             ": effect of modal control (alpha_B), f = " + fmt(f) + " Hz" + unstated_title,
+      // Appended piecewise: GCC 12 at -O2 reports a false -Warray-bounds on a chain of
+      // operator+ starting from a temporary std::string.
+      std::string title = std::string(name) == "fig_5-15" ? "Figure 5-15" : "Figure 5-16";
+      title += ": effect of modal control (alpha_B), f = ";
+      title += fmt(f);
+      title += " Hz";
+      title += unstated_title;
+      audit.figure(name, title,
                    {"f_Hz", "without alpha_B", "with alpha_B", "rigid 6DOF"}, rows,
                    gp_bode + "plot data u 1:2 w l lw 2 t columnheader(2), '' u 1:3 w l lw 2 t columnheader(3), '' u 1:4 w l dt 3 t columnheader(4)");
     }
