@@ -33,8 +33,9 @@ walters_set_warnings(walters_audit_runner)
 add_subdirectory(cli) # the `walters` command and the case files the programs read
 
 file(GLOB WALTERS_VALIDATION_PROGRAMS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/programs/*.cpp")
-set(audit_commands "")
-set(audit_programs "")
+set(audit_steps "")
+add_custom_target(audit_clean_records
+  COMMAND ${CMAKE_COMMAND} -E rm -rf "${WALTERS_AUDIT_DIR}/records" VERBATIM)
 set(check_dir "${PROJECT_BINARY_DIR}/ctest-audit")
 foreach(source IN LISTS WALTERS_VALIDATION_PROGRAMS)
   get_filename_component(name "${source}" NAME_WE)
@@ -43,21 +44,22 @@ foreach(source IN LISTS WALTERS_VALIDATION_PROGRAMS)
   target_link_libraries(${target} PRIVATE walters_audit_support walters_case)
   target_precompile_headers(${target} REUSE_FROM walters_audit_support)
   walters_set_warnings(${target})
-  list(APPEND audit_programs ${target})
-  list(APPEND audit_commands COMMAND ${target} --out "${WALTERS_AUDIT_DIR}")
+  # One target per program, so that `ninja audit` runs the programs in parallel.
+  add_custom_target(audit_${name} COMMAND ${target} --out "${WALTERS_AUDIT_DIR}"
+                    WORKING_DIRECTORY "${PROJECT_BINARY_DIR}" VERBATIM)
+  add_dependencies(audit_${name} audit_clean_records ${target})
+  list(APPEND audit_steps audit_${name})
   add_test(NAME validation.${name} COMMAND ${target} --out "${check_dir}")
   set_tests_properties(validation.${name} PROPERTIES LABELS validation FIXTURES_SETUP audit_records
                                                      FIXTURES_REQUIRED audit_clean)
 endforeach()
 
 add_custom_target(audit
-  COMMAND ${CMAKE_COMMAND} -E rm -rf "${WALTERS_AUDIT_DIR}/records"
-  ${audit_commands}
   COMMAND walters_audit_runner --out "${WALTERS_AUDIT_DIR}"
-  DEPENDS walters_audit_runner ${audit_programs}
   WORKING_DIRECTORY "${PROJECT_BINARY_DIR}"
-  COMMENT "Recomputing every ledgered thesis value into ${WALTERS_AUDIT_DIR}"
+  COMMENT "Recomputed every ledgered thesis value into ${WALTERS_AUDIT_DIR}"
   VERBATIM USES_TERMINAL)
+add_dependencies(audit walters_audit_runner ${audit_steps})
 
 add_test(NAME validation.clean COMMAND ${CMAKE_COMMAND} -E rm -rf "${check_dir}/records")
 set_tests_properties(validation.clean PROPERTIES LABELS validation FIXTURES_SETUP audit_clean)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -293,12 +294,14 @@ Record& Session::unstated(const std::string& key, std::optional<double> computed
 void Session::figure(const std::string& name, const std::string& title,
                      const std::vector<std::string>& columns,
                      const std::vector<std::vector<double>>& rows, const std::string& gnuplot_body) {
-  write_figure(out_ / "figures", name, title, columns, rows, gnuplot_body);
+  write_figure(out_ / "figures", name, title, columns, rows, gnuplot_body, false);
+  figures_.push_back(name);
 }
 
 void write_figure(const fs::path& dir, const std::string& name, const std::string& title,
                   const std::vector<std::string>& columns,
-                  const std::vector<std::vector<double>>& rows, const std::string& gnuplot_body) {
+                  const std::vector<std::vector<double>>& rows, const std::string& gnuplot_body,
+                  bool render) {
   {
     std::ofstream csv(dir / (name + ".csv"));
     for (std::size_t i = 0; i < columns.size(); ++i) {
@@ -338,15 +341,29 @@ void write_figure(const fs::path& dir, const std::string& name, const std::strin
      << "set title \"" << greek_utf8(title) << "\" noenhanced\n"
      << greek_utf8(gnuplot_body) << '\n';
   gp.close();
+  if (render) render_figures(dir, {name});
+}
+
+void render_figures(const fs::path& dir, const std::vector<std::string>& names) {
   static const bool have_gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
-  if (have_gnuplot) {
-    const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + name + ".gp'";
-    if (std::system(cmd.c_str()) != 0)
-      throw std::runtime_error("gnuplot failed on " + (dir / (name + ".gp")).string());
+  if (!have_gnuplot || names.empty()) return;
+  const std::string cmd = "cd '" + dir.string() + "' && gnuplot";
+  FILE* pipe = popen(cmd.c_str(), "w");
+  if (pipe == nullptr) throw std::runtime_error("cannot start gnuplot in " + dir.string());
+  for (const auto& name : names) {
+    const std::string line = "reset\nload '" + name + ".gp'\n";
+    std::fputs(line.c_str(), pipe);
+  }
+  if (pclose(pipe) != 0) {
+    std::string list;
+    for (const auto& name : names) list += (list.empty() ? "" : ", ") + name + ".gp";
+    throw std::runtime_error("gnuplot reported an error in " + dir.string() + " (scripts: " + list +
+                             "); its message is above");
   }
 }
 
 int Session::finish() {
+  render_figures(out_ / "figures", figures_);
   int problems = 0;
   const auto ids = read_erratum_ids(errata_);
   nlohmann::ordered_json out = nlohmann::ordered_json::array();

@@ -100,11 +100,17 @@ double printed_value(const std::string& text);
 /// its last digit).
 double half_unit_tolerance(const std::string& text);
 
-/// Writes `dir`/<name>.csv and <name>.gp and, if gnuplot is installed, renders <name>.svg
-/// (the figure code of Session::figure, shared with the `walters` command).
+/// Writes `dir`/<name>.csv and <name>.gp and, if `render` and gnuplot is installed, renders
+/// <name>.svg (the figure code of Session::figure, shared with the `walters` command).
 void write_figure(const std::filesystem::path& dir, const std::string& name, const std::string& title,
                   const std::vector<std::string>& columns,
-                  const std::vector<std::vector<double>>& rows, const std::string& gnuplot_body);
+                  const std::vector<std::vector<double>>& rows, const std::string& gnuplot_body,
+                  bool render = true);
+
+/// Renders `dir`/<name>.gp to <name>.svg for every name in one gnuplot process (a gnuplot start
+/// costs about as much CPU as plotting ten figures); no-op without gnuplot. Throws
+/// std::runtime_error if gnuplot reports an error in any of the scripts.
+void render_figures(const std::filesystem::path& dir, const std::vector<std::string>& names);
 
 /// The record-keeping of one validation program.
 class Session {
@@ -150,8 +156,9 @@ public:
   Record& unstated(const std::string& key, std::optional<double> computed,
                    const std::string& function, const std::string& note);
 
-  /// Writes a figure's data as <out>/figures/<name>.csv and, if gnuplot is installed, renders
-  /// <name>.svg with the given gnuplot plot commands (they refer to the CSV as `data`).
+  /// Writes a figure's data as <out>/figures/<name>.csv and its script <name>.gp; finish()
+  /// renders every figure of the run to <name>.svg in one gnuplot process, if gnuplot is
+  /// installed. The plot commands refer to the CSV as `data`.
   /// Commas in column names become semicolons; NaN cells are written empty (gnuplot skips them).
   void figure(const std::string& name, const std::string& title,
               const std::vector<std::string>& columns,
@@ -172,6 +179,7 @@ private:
   std::vector<LedgerRow> rows_;
   std::map<std::string, Record> records_;
   std::vector<Impact> impacts_;
+  std::vector<std::string> figures_;
 };
 
 /// The default reason a search hit is not taken as an explanation.
