@@ -1,6 +1,7 @@
 // Numerical checks of the steps of derivations/robust_control.md.
 #include <boost/test/unit_test.hpp>
 
+#include "hinf_test_plant.hpp"
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/hinf.hpp"
 #include "walters/control/kalman.hpp"
@@ -58,17 +59,8 @@ BOOST_AUTO_TEST_CASE(ltr_recovery_limit) {
 
 BOOST_AUTO_TEST_CASE(dgkf_scalar_closed_form) {
   // xdot = a x + w1 + u, z = [x; u], y = x + w2: X_inf = (a + sqrt(a^2 + s))/s, s = 1 - 1/g^2.
-  ctl::GeneralizedPlant p;
   const double a = 1.0, g = 5.0;
-  p.A = m1(a);
-  p.B1 = (MatrixXd(1, 2) << 1, 0).finished();
-  p.B2 = m1(1.0);
-  p.C1 = (MatrixXd(2, 1) << 1, 0).finished();
-  p.C2 = m1(1.0);
-  p.D11 = MatrixXd::Zero(2, 2);
-  p.D12 = (MatrixXd(2, 1) << 0, 1).finished();
-  p.D21 = (MatrixXd(1, 2) << 0, 1).finished();
-  p.D22 = m1(0.0);
+  const ctl::GeneralizedPlant p = scalar_hinf_plant(a); // tests/support
   const auto r = ctl::hinf_controller(p, g);
   const double s = 1.0 - 1.0 / (g * g);
   BOOST_TEST(r.X(0, 0) == (a + std::sqrt(a * a + s)) / s, boost::test_tools::tolerance(1e-10));

@@ -3,6 +3,7 @@
 // form, the achieved closed-loop norm, and every precondition.
 #include <boost/test/unit_test.hpp>
 
+#include "hinf_test_plant.hpp"
 #include "walters/control/hinf.hpp"
 #include "walters/control/synthesis_errors.hpp"
 #include "walters/error.hpp"
@@ -23,7 +24,8 @@ ctl::StateSpace second_order(double wn, double zeta) {
           (MatrixXd(1, 2) << 1, 0).finished(), m1(0.0)};
 }
 
-// Scalar plant xdot = a x + w1 + u, z = [x; u], y = x + w2. Closed form (DGKF for n = 1):
+// Scalar plant scalar_hinf_plant(a) (tests/support): xdot = a x + w1 + u, z = [x; u],
+// y = x + w2. Closed form (DGKF for n = 1):
 // X = Y = stabilising root (a + sqrt(a^2 + s))/s of -s X^2 + 2 a X + 1 = 0, s = 1 - 1/g^2
 // (X = -1/(2a) at s = 0); attainable iff a^2 + s > 0, X >= 0 and rho(XY) = X^2 < g^2.
 double scalar_gamma_opt(double a) {
@@ -39,20 +41,6 @@ double scalar_gamma_opt(double a) {
     (ok(mid) ? hi : lo) = mid;
   }
   return hi;
-}
-
-ctl::GeneralizedPlant scalar_plant(double a) {
-  ctl::GeneralizedPlant p;
-  p.A = m1(a);
-  p.B1 = (MatrixXd(1, 2) << 1, 0).finished();
-  p.B2 = m1(1.0);
-  p.C1 = (MatrixXd(2, 1) << 1, 0).finished();
-  p.C2 = m1(1.0);
-  p.D11 = MatrixXd::Zero(2, 2);
-  p.D12 = (MatrixXd(2, 1) << 0, 1).finished();
-  p.D21 = (MatrixXd(1, 2) << 0, 1).finished();
-  p.D22 = m1(0.0);
-  return p;
 }
 
 ctl::StateSpace as_system(const ctl::GeneralizedPlant& p) {
@@ -105,7 +93,7 @@ BOOST_AUTO_TEST_CASE(norm_preconditions) {
 
 BOOST_AUTO_TEST_CASE(scalar_synthesis_known_gamma) {
   for (double a : {-1.0, 0.0, 1.0, 3.0}) {
-    const auto p = scalar_plant(a);
+    const auto p = scalar_hinf_plant(a);
     ctl::HinfOptions o;
     o.relative_tolerance = 1e-8;
     const auto r = ctl::hinf_synthesis(p, o);
@@ -150,7 +138,7 @@ BOOST_AUTO_TEST_CASE(general_plant_with_cross_terms_and_d22) {
 }
 
 BOOST_AUTO_TEST_CASE(synthesis_preconditions) {
-  auto p = scalar_plant(1.0);
+  auto p = scalar_hinf_plant(1.0);
   auto bad = p;
   bad.D12 = MatrixXd::Zero(2, 1);
   BOOST_CHECK_THROW((void)ctl::hinf_synthesis(bad), ctl::rank_deficient_error);
