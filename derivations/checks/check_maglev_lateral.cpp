@@ -16,6 +16,7 @@
 // (1/2) rho u0^2 S_w C_La times 1, l_w, l_wr for alpha_y, alpha_ya, alpha_ro.
 #include <boost/test/unit_test.hpp>
 
+#include "maglev_test_parameters.hpp" // tests/support: the round-number set (identities hold for any)
 #include "walters/maglev/flexible_mode.hpp"
 #include "walters/maglev/rigid_body_equations.hpp"
 
@@ -23,7 +24,6 @@
 #include <array>
 #include <cmath>
 #include <functional>
-#include <numbers>
 
 BOOST_AUTO_TEST_SUITE(check_maglev_lateral)
 
@@ -31,42 +31,6 @@ namespace mg = walters::maglev;
 namespace tt = boost::test_tools;
 
 namespace {
-
-// A round-number parameter set (the identities hold for any parameters). Units ft, slug, s, lbf.
-mg::MaglevParameters maglev_test_parameters() {
-  mg::MaglevParameters p;
-  p.mass = 2000;
-  p.pitch_inertia = 2.0e6;
-  p.roll_inertia = 5.0e4;
-  p.yaw_inertia = 2.0e6;
-  p.gravity = 32.0;
-  p.density = 0.0024;
-  p.speed = 500;
-  p.wing_area = 20;
-  p.wing_arm = 160;
-  p.roll_arm = 3;
-  p.lift_slope = 4;
-  p.body_side_area = 1000;
-  p.body_lift_slope = 0.5;
-  p.body_arm = 2;
-  p.drag_area = 15;
-  p.magnetic_drag_ratio = 0.02;
-  p.reference_speed = 500;
-  p.nominal_gap = 0.5;
-  p.levitation_exponent = 1.5;
-  p.coil_cant = std::numbers::pi / 6.0;
-  p.coil_arm = 40;
-  p.propulsion_gap = 0.5;
-  p.propulsion_exponent = 1.0;
-  p.propulsion_arm = 35;
-  p.magnetic_height = 5;
-  p.cg_depth = 1;
-  p.aero_depth = 0.5;
-  p.lateral_stiffness = 1.0e5;
-  p.bending_frequency = 2.0 * std::numbers::pi * 1.5;
-  p.aft_weight_arm = 40;
-  return p;
-}
 
 using Field = double mg::MaglevState::*;
 // State order: longitudinal x, z, theta, u, w, q; lateral y, phi, psi, v, p, r.

@@ -1,6 +1,7 @@
 #pragma once
 // Probes and fuzz cases of walters::maglev (Sections 3.3.2, 5.1.1, 5.1.3).
 #include "arg_probes.hpp"
+#include "maglev_test_parameters.hpp"
 
 #include "walters/maglev/coil_gaps.hpp"
 #include "walters/maglev/control_mixing.hpp"
@@ -12,26 +13,12 @@
 
 namespace walters::args {
 
-/// A round-number Magneplane parameter set (as tests/maglev/maglev_test_parameters.hpp).
-inline walters::maglev::MaglevParameters maglev_probe_parameters() {
-  walters::maglev::MaglevParameters p;
-  p.mass = 2000; p.pitch_inertia = 2.0e6; p.roll_inertia = 5.0e4; p.yaw_inertia = 2.0e6;
-  p.gravity = 32.0; p.density = 0.0024; p.speed = 500; p.wing_area = 20; p.wing_arm = 160;
-  p.roll_arm = 3; p.lift_slope = 4; p.body_side_area = 1000; p.body_lift_slope = 0.5;
-  p.body_arm = 2; p.drag_area = 15; p.magnetic_drag_ratio = 0.02; p.reference_speed = 500;
-  p.nominal_gap = 0.5; p.levitation_exponent = 1.5; p.coil_cant = std::numbers::pi / 6.0;
-  p.coil_arm = 40; p.propulsion_gap = 0.5; p.propulsion_exponent = 1.0; p.propulsion_arm = 35;
-  p.magnetic_height = 5; p.cg_depth = 1; p.aero_depth = 0.5; p.lateral_stiffness = 1.0e5;
-  p.bending_frequency = 2.0 * std::numbers::pi * 1.5; p.aft_weight_arm = 40;
-  return p;
-}
-
 inline Table maglev_table() {
   namespace mg = walters::maglev;
   using Eigen::VectorXd;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  const mg::MaglevParameters p = maglev_probe_parameters();
+  const mg::MaglevParameters p = ::maglev_test_parameters(); // tests/support
   const mg::MaglevState x{};
   const mg::MaglevControls c{};
   const mg::MaglevDisturbance d{};

@@ -1,6 +1,7 @@
 #pragma once
-// A round-number parameter set for the maglev unit tests (not the audit's set: the tests check
-// identities that hold for any parameters). Units ft, slug, s, lbf, rad.
+// A round-number parameter set for the maglev unit tests, the derivation checks and the
+// argument battery (not the audit's set: they check identities that hold for any parameters).
+// Units ft, slug, s, lbf, rad.
 #include "walters/maglev/maglev_parameters.hpp"
 
 #include <numbers>
