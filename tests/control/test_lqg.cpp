@@ -180,4 +180,31 @@ BOOST_AUTO_TEST_CASE(h2_norm_closed_form) {
   BOOST_CHECK_THROW((void)ctl::h2_norm(ctl::StateSpace{m1(-1.0), m1(1.0), m1(1.0), m1(1.0)}), ctl::dimension_error);
 }
 
+BOOST_AUTO_TEST_CASE(static_controller_shapes) {
+  // A static gain u = -2 y (no controller state: A 0x0) on xdot = x + u, y = x closes to
+  // xdot = (1 - 2) x (algebra).
+  const ctl::StateSpace plant{m1(1.0), m1(1.0), m1(1.0), m1(0.0)};
+  const ctl::StateSpace gain{MatrixXd(0, 0), MatrixXd(0, 1), MatrixXd(1, 0), m1(-2.0)};
+  const auto cl = ctl::close_loop(plant, gain, 0, 0);
+  BOOST_TEST(cl.A.rows() == 1);
+  BOOST_TEST(cl.A(0, 0) == -1.0);
+  BOOST_TEST(ctl::plant_input_loop(plant, gain).C(0, 0) == 2.0); // -D_K C = 2
+  // An empty A that is not 0x0 is no static gain (state_space.hpp: A is n x n). It was accepted
+  // (and failed an Eigen size assertion in a debug build).
+  const ctl::StateSpace bad{MatrixXd(0, 3), MatrixXd(0, 1), MatrixXd(1, 0), m1(-2.0)};
+  BOOST_CHECK_THROW((void)ctl::close_loop(plant, bad, 0, 0), ctl::dimension_error);
+  BOOST_CHECK_THROW((void)ctl::plant_input_loop(plant, bad), ctl::dimension_error);
+}
+
+BOOST_AUTO_TEST_CASE(h2_norm_at_extreme_scales) {
+  // ||c b/(s + 1)||_2 = |c b|/sqrt(2) (residue calculus), also where b^2 or c^2 overflows: the
+  // norm was returned as inf for c = 1e200, and b = 1e200 was rejected as a non-finite B B^T.
+  const auto h2 = [](double b, double c) { return ctl::h2_norm(ctl::StateSpace{m1(-1.0), m1(b), m1(c), m1(0.0)}); };
+  BOOST_TEST(h2(1.0, 1e200) == 1e200 / std::sqrt(2.0), boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(h2(1e200, 1e-200) == 1.0 / std::sqrt(2.0), boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(h2(0.0, 1.0) == 0.0);
+  // A norm beyond the double range is an error, not an infinity.
+  BOOST_CHECK_THROW((void)h2(1e200, 1e200), walters::domain_error);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -11,10 +11,14 @@
 namespace walters::control {
 
 namespace {
+// allow_static: a controller without states (A 0x0, B 0xp, C mx0) is accepted.
 void check_system(const char* ref, const std::string& name, const StateSpace& s, bool allow_static) {
-  if ((!allow_static || s.A.size() != 0) && (s.A.rows() == 0 || s.A.rows() != s.A.cols()))
+  const bool is_static = allow_static && s.A.rows() == 0 && s.A.cols() == 0;
+  if (!is_static && (s.A.rows() == 0 || s.A.rows() != s.A.cols()))
     throw dimension_error(ref, "mismatched shapes",
-                          name + ".A must be square and non-empty, got " + detail::shape(s.A));
+                          name + (allow_static ? ".A must be square (0x0 for a static gain), got "
+                                               : ".A must be square and non-empty, got ") +
+                              detail::shape(s.A));
   const Eigen::Index n = s.A.rows();
   const Eigen::Index m = s.D.cols(), p = s.D.rows();
   if (m == 0 || p == 0)
@@ -58,7 +62,8 @@ StateSpace close_loop(const StateSpace& plant, const StateSpace& controller, Eig
   const Eigen::MatrixXd ill = Eigen::MatrixXd::Identity(mu, mu) - dk * dyu;
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(ill);
   if (!lu.isInvertible() || lu.rcond() < 1e-12)
-    throw convergence_error(ref, "ill-posed loop", "I - D_K D_22 is singular (rcond " + detail::fmt(lu.rcond()) + ")");
+    throw convergence_error(ref, "ill-posed loop",
+                            "I - D_K D_22 must be invertible (rcond >= 1e-12), got rcond " + detail::fmt(lu.rcond()));
   // Eigen's LU solve binds a reference to the data of an empty right-hand side (UB for a
   // static controller with no states, or no disturbance inputs): solve only non-empty ones.
   const auto solve = [&](const Eigen::MatrixXd& rhs) {
@@ -104,8 +109,8 @@ StateSpace plant_input_loop(const StateSpace& plant, const StateSpace& controlle
 
 Eigen::VectorXcd poles(const StateSpace& sys) {
   constexpr const char* ref = "Section 6.2 poles";
-  detail::require_nonempty_square(ref, "A", sys.A);
-  detail::require_finite(ref, "A", sys.A);
+  detail::require_nonempty_square(ref, "sys.A", sys.A);
+  detail::require_finite(ref, "sys.A", sys.A);
   return Eigen::EigenSolver<Eigen::MatrixXd>(sys.A, false).eigenvalues();
 }
 
@@ -114,15 +119,21 @@ double h2_norm(const StateSpace& sys) {
   check_system(ref, "sys", sys, false);
   if (sys.D.cwiseAbs().maxCoeff() != 0.0)
     throw dimension_error(ref, "not strictly proper",
-                          "D must be zero for a finite H2 norm, got max |D_ij| = " + detail::fmt(sys.D.cwiseAbs().maxCoeff()));
+                          "sys.D must be zero for a finite H2 norm, got max |D_ij| = " + detail::fmt(sys.D.cwiseAbs().maxCoeff()));
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(sys.A, false).eigenvalues();
   const double worst = ev.real().maxCoeff();
   if (!(worst < 0.0))
     throw unstable_system_error(ref, "system not stable",
-                                "largest real part of the eigenvalues of A is " + detail::fmt(worst) + ", need < 0");
-  const Eigen::MatrixXd p = solve_lyapunov(sys.A.transpose(), sys.B * sys.B.transpose());
-  const double t = (sys.C * p * sys.C.transpose()).trace();
-  return std::sqrt(std::max(t, 0.0));
+                                "sys.A must be Hurwitz (every eigenvalue with real part < 0), got largest real part " +
+                                    detail::fmt(worst));
+  // ||G||_2 = ||B||_F ||C||_F ||C^ (sI - A)^-1 B^||_2 with B^, C^ of unit norm: B B^T and
+  // C P C^T would overflow for entries near 1e154 although the norm itself may be finite.
+  const double bn = sys.B.stableNorm(), cn = sys.C.stableNorm();
+  if (bn == 0.0 || cn == 0.0) return 0.0;
+  const Eigen::MatrixXd b = sys.B / bn, c = sys.C / cn;
+  const Eigen::MatrixXd p = solve_lyapunov(sys.A.transpose(), b * b.transpose());
+  const double t = (c * p * c.transpose()).trace();
+  return detail::require_finite_result(ref, "the H2 norm", bn * cn * std::sqrt(std::max(t, 0.0)));
 }
 
 } // namespace walters::control

@@ -34,7 +34,7 @@ void check_state_space(const char* reference, const char* name, const StateSpace
 /// \f$(I - D_{22}D_K)^{-1}\f$.
 ///
 /// \param plant \f$P\f$: \f$B = [B_w\; B_u]\f$, \f$C = [C_z; C_y]\f$, matching \f$D\f$.
-/// \param controller \f$K\f$ (\f$m_u\f$ outputs, \f$p_y\f$ inputs).
+/// \param controller \f$K\f$ (\f$m_u\f$ outputs, \f$p_y\f$ inputs; \f$A_K\f$ 0x0 for a static gain).
 /// \param inputs_w number of exogenous inputs \f$w\f$ (the leading columns of \f$B\f$).
 /// \param outputs_z number of performance outputs \f$z\f$ (the leading rows of \f$C\f$).
 /// \return the map \f$w \to z\f$, state \f$(x, x_K)\f$.
@@ -49,7 +49,7 @@ void check_state_space(const char* reference, const char* name, const StateSpace
 /// feedback \f$u = -Gx\f$ use \f$(A, B, G, 0)\f$ directly.
 ///
 /// \param plant \f$(A, B, C, D)\f$ with \f$D = 0\f$.
-/// \param controller \f$(A_K, B_K, C_K, D_K)\f$.
+/// \param controller \f$(A_K, B_K, C_K, D_K)\f$ (\f$A_K\f$ 0x0 for a static gain).
 /// \return \f$\mathcal L\f$ with state \f$(x, x_K)\f$.
 /// \throws dimension_error (also when \f$D \ne 0\f$), non_finite_error.
 [[nodiscard]] StateSpace plant_input_loop(const StateSpace& plant, const StateSpace& controller);
@@ -66,7 +66,8 @@ void check_state_space(const char* reference, const char* name, const StateSpace
 ///
 /// \param sys \f$(A, B, C, D)\f$ with \f$A\f$ Hurwitz and \f$D = 0\f$.
 /// \return \f$\|G\|_2\f$.
-/// \throws dimension_error (also for \f$D \ne 0\f$), non_finite_error, unstable_system_error.
+/// \throws dimension_error (also for \f$D \ne 0\f$), non_finite_error, unstable_system_error;
+///         walters::domain_error when the norm exceeds the double range.
 [[nodiscard]] double h2_norm(const StateSpace& sys);
 
 } // namespace walters::control
