@@ -3,6 +3,7 @@
 // form, the achieved closed-loop norm, and every precondition.
 #include <boost/test/unit_test.hpp>
 
+#include "expect_error.hpp"
 #include "hinf_test_plant.hpp"
 #include "walters/control/hinf.hpp"
 #include "walters/control/synthesis_errors.hpp"
@@ -167,6 +168,18 @@ BOOST_AUTO_TEST_CASE(synthesis_preconditions) {
   } catch (const walters::domain_error& e) {
     BOOST_TEST(std::string(e.what()).find("D11") != std::string::npos);
   }
+}
+
+BOOST_AUTO_TEST_CASE(gamma_whose_inverse_square_overflows) {
+  // 1/gamma^2 enters the DGKF Riccati equations and overflows below gamma ~ 1e-154: such a
+  // gamma is rejected as an argument (it reached the Schur solver as an inf entry before).
+  WALTERS_CHECK_DOMAIN_ERROR(ctl::hinf_controller(scalar_hinf_plant(1.0), 1e-300), "Section 6.2 H-infinity synthesis",
+                             "gamma must be", "got 1e-300");
+  // Above that 1/gamma^2 is finite and gamma is simply not attainable (the closed form puts the
+  // optimum above 2). From gamma ~ 1e-77 on, the Hamiltonian scaling squared the 1/gamma^2
+  // entries into an overflow and failed with a non-finite Schur input instead.
+  for (double g : {1e-150, 1e-80})
+    BOOST_CHECK_THROW((void)ctl::hinf_controller(scalar_hinf_plant(1.0), g), ctl::gamma_not_attainable_error);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -34,30 +34,31 @@ double sigma_max_at(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, con
   return Eigen::JacobiSVD<MatrixXcd>(g).singularValues()(0);
 }
 
-void require_stable(const char* ref, const MatrixXd& a) {
+void require_stable(const char* ref, const std::string& name, const MatrixXd& a) {
   const VectorXcd ev = Eigen::EigenSolver<MatrixXd>(a, false).eigenvalues();
   Eigen::Index at = 0;
   const double worst = ev.real().maxCoeff(&at);
   if (!(worst < 0.0))
     throw unstable_system_error(ref, "system not stable",
-                                "eigenvalue " + detail::fmt(ev(at)) + " of A has real part >= 0; the H-infinity norm "
-                                                                     "is defined here for stable systems only");
+                                name + " must be Hurwitz (every eigenvalue with real part < 0: the H-infinity norm is "
+                                       "defined here for stable systems only), got eigenvalue " + detail::fmt(ev(at)));
 }
 
-HinfNorm norm_impl(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const MatrixXd& d) {
+// `in` prefixes the matrix names as the caller knows them ("" or "sys.").
+HinfNorm norm_impl(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const MatrixXd& d, const std::string& in) {
   constexpr const char* ref = "Section 6.2 H-infinity norm";
-  detail::require_nonempty_square(ref, "A", a);
+  detail::require_nonempty_square(ref, in + "A", a);
   const Eigen::Index n = a.rows();
   if (b.rows() != n || b.cols() == 0)
-    throw dimension_error(ref, "mismatched shapes", "B must be " + std::to_string(n) + "xm with m >= 1, got " + detail::shape(b));
+    throw dimension_error(ref, "mismatched shapes", in + "B must be " + std::to_string(n) + "xm with m >= 1, got " + detail::shape(b));
   if (c.cols() != n || c.rows() == 0)
-    throw dimension_error(ref, "mismatched shapes", "C must be px" + std::to_string(n) + " with p >= 1, got " + detail::shape(c));
-  detail::require_shape(ref, "D", d, c.rows(), b.cols());
-  detail::require_finite(ref, "A", a);
-  detail::require_finite(ref, "B", b);
-  detail::require_finite(ref, "C", c);
-  detail::require_finite(ref, "D", d);
-  require_stable(ref, a);
+    throw dimension_error(ref, "mismatched shapes", in + "C must be px" + std::to_string(n) + " with p >= 1, got " + detail::shape(c));
+  detail::require_shape(ref, in + "D", d, c.rows(), b.cols());
+  detail::require_finite(ref, in + "A", a);
+  detail::require_finite(ref, in + "B", b);
+  detail::require_finite(ref, in + "C", c);
+  detail::require_finite(ref, in + "D", d);
+  require_stable(ref, in + "A", a);
   const Eigen::Index m = b.cols(), p = c.rows();
   // Initial lower bound: D, G(0) and G at the pole of the largest |Im/Re|/|lambda|.
   const VectorXcd ev = Eigen::EigenSolver<MatrixXd>(a, false).eigenvalues();
@@ -109,6 +110,7 @@ HinfNorm norm_impl(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, cons
                               "60 iterations, last lower bound " + detail::fmt(out.norm));
   }
   if (!std::isfinite(out.omega)) out.omega = 0.0;
+  detail::require_finite_result(ref, "the H-infinity norm", out.norm);
   return out;
 }
 
@@ -120,29 +122,32 @@ constexpr const char* synth_ref = "Section 6.2 H-infinity synthesis";
 MatrixXd riccati(const MatrixXd& a, const MatrixXd& s, const MatrixXd& q, const std::string& which, double gamma) {
   const Eigen::Index n = a.rows();
   // X = alpha X~ (alpha a power of two): X~ solves the equation with alpha S and Q / alpha, whose
-  // off-diagonal Hamiltonian blocks then have equal norms.
-  const double sn = s.norm(), qn = q.norm();
+  // off-diagonal Hamiltonian blocks then have equal norms. stableNorm(): the entries of S grow
+  // as 1/gamma^2, and a plain norm() squares them into an overflow (alpha = 0) from ~1e154 on.
+  const double sn = s.stableNorm(), qn = q.stableNorm();
   const double alpha = (sn > 0.0 && qn > 0.0) ? std::exp2(std::round(0.5 * std::log2(qn / sn))) : 1.0;
   MatrixXd h(2 * n, 2 * n);
   h << a, -alpha * s, -q / alpha, -a.transpose();
   const OrderedSchur sch = stable_ordered_schur(h);
   const std::string at = " at gamma = " + detail::fmt(gamma);
-  if (sch.stable != n || sch.min_abs_real <= 1e-9 * h.norm())
+  const double hn = h.stableNorm();
+  if (sch.stable != n || sch.min_abs_real <= 1e-9 * hn)
     throw gamma_not_attainable_error(synth_ref, which + " Hamiltonian has imaginary-axis eigenvalues",
-                                     "min |Re lambda| = " + detail::fmt(sch.min_abs_real) + at);
+                                     "its eigenvalues must have |Re lambda| > 1e-9 ||H||_F = " + detail::fmt(1e-9 * hn) +
+                                         ", got min |Re lambda| = " + detail::fmt(sch.min_abs_real) + at);
   const MatrixXd u11 = sch.U.topLeftCorner(n, n), u21 = sch.U.bottomLeftCorner(n, n);
   const Eigen::JacobiSVD<MatrixXd> sv(u11);
   const double rc = sv.singularValues()(n - 1) / sv.singularValues()(0);
   if (!(rc > 1e-12))
     throw gamma_not_attainable_error(synth_ref, which + " stable subspace is not a graph",
-                                     "rcond(U11) = " + detail::fmt(rc) + at);
+                                     "rcond(U11) must be > 1e-12, got " + detail::fmt(rc) + at);
   MatrixXd x = u11.transpose().partialPivLu().solve(u21.transpose()).transpose();
   x = alpha * detail::symmetric_part(x);
   const MatrixXd res = a.transpose() * x + x * a - x * s * x + q;
   const double den = q.norm() + 2.0 * a.norm() * x.norm() + s.norm() * x.squaredNorm();
   if (den > 0.0 && res.norm() > 1e-8 * den)
     throw gamma_not_attainable_error(synth_ref, which + " Riccati solution inaccurate (gamma too close to optimal)",
-                                     "relative residual " + detail::fmt(res.norm() / den) + at);
+                                     "the relative residual must be <= 1e-8, got " + detail::fmt(res.norm() / den) + at);
   return x;
 }
 
@@ -165,9 +170,10 @@ void require_full_rank(const MatrixXd& m, bool columns, const char* name) {
   const double lo = have ? sv.singularValues()(have - 1) : 0.0;
   if (have < need || !(lo > 1e-10 * hi) || !(hi > 0.0))
     throw rank_deficient_error(synth_ref, std::string(name) + (columns ? " lacks full column rank" : " lacks full row rank"),
-                               std::string(name) + " is " + detail::shape(m) + ", smallest singular value " + detail::fmt(lo) +
-                                   " (largest " + detail::fmt(hi) + "); the regular problem needs " + name +
-                                   (columns ? " of full column rank" : " of full row rank"));
+                               std::string(name) + (columns ? " must have full column rank" : " must have full row rank") +
+                                   " (smallest singular value > 1e-10 x largest; the regular problem), got " +
+                                   detail::shape(m) + " with smallest singular value " + detail::fmt(lo) + " (largest " +
+                                   detail::fmt(hi) + ")");
 }
 
 Prepared prepare(const GeneralizedPlant& p) {
@@ -199,13 +205,15 @@ Prepared prepare(const GeneralizedPlant& p) {
   const PbhResult st = pbh_controllability(p.A, p.B2, true);
   if (!st.passed)
     throw not_stabilisable_error(ref, "(A, B2) not stabilisable",
-                                 "mode lambda = " + detail::fmt(st.failing.front().eigenvalue) + " is uncontrollable (sigma_min = " +
-                                     detail::fmt(st.failing.front().sigma_min) + ") and not asymptotically stable");
+                                 "(A, B2) must be stabilisable, got mode lambda = " + detail::fmt(st.failing.front().eigenvalue) +
+                                     " uncontrollable (sigma_min = " + detail::fmt(st.failing.front().sigma_min) +
+                                     ") and not asymptotically stable");
   const PbhResult de = pbh_observability(p.A, p.C2, true);
   if (!de.passed)
     throw not_detectable_error(ref, "(A, C2) not detectable",
-                               "mode lambda = " + detail::fmt(de.failing.front().eigenvalue) + " is unobservable (sigma_min = " +
-                                   detail::fmt(de.failing.front().sigma_min) + ") and not asymptotically stable");
+                               "(A, C2) must be detectable, got mode lambda = " + detail::fmt(de.failing.front().eigenvalue) +
+                                   " unobservable (sigma_min = " + detail::fmt(de.failing.front().sigma_min) +
+                                   ") and not asymptotically stable");
   Prepared q;
   q.s1 = inv_sqrt(p.D12.transpose() * p.D12);
   q.s2 = inv_sqrt(p.D21 * p.D21.transpose());
@@ -239,14 +247,17 @@ HinfResult controller_at(const GeneralizedPlant& plant, const Prepared& q, doubl
   };
   const double xm = lam_min(x), ym = lam_min(y);
   if (xm < -1e-9 * std::max(1.0, x.norm()))
-    throw gamma_not_attainable_error(synth_ref, "X_inf not positive semidefinite", "lambda_min(X_inf) = " + detail::fmt(xm) + at);
+    throw gamma_not_attainable_error(synth_ref, "X_inf not positive semidefinite",
+                                     "lambda_min(X_inf) must be >= -1e-9 max(1, ||X_inf||_F), got " + detail::fmt(xm) + at);
   if (ym < -1e-9 * std::max(1.0, y.norm()))
-    throw gamma_not_attainable_error(synth_ref, "Y_inf not positive semidefinite", "lambda_min(Y_inf) = " + detail::fmt(ym) + at);
+    throw gamma_not_attainable_error(synth_ref, "Y_inf not positive semidefinite",
+                                     "lambda_min(Y_inf) must be >= -1e-9 max(1, ||Y_inf||_F), got " + detail::fmt(ym) + at);
   const VectorXcd xy = Eigen::EigenSolver<MatrixXd>(x * y, false).eigenvalues();
   const double rho = xy.cwiseAbs().maxCoeff();
   if (!(rho < gamma * gamma * (1.0 - 1e-9)))
     throw gamma_not_attainable_error(synth_ref, "spectral radius condition fails",
-                                     "rho(X_inf Y_inf) = " + detail::fmt(rho) + " >= gamma^2 = " + detail::fmt(gamma * gamma) + at);
+                                     "rho(X_inf Y_inf) must be < gamma^2 = " + detail::fmt(gamma * gamma) + ", got " +
+                                         detail::fmt(rho) + at);
   // Central controller (scaled coordinates).
   const MatrixXd f = -(q.b2.transpose() * x + q.d12.transpose() * q.c1);
   const MatrixXd l = -(y * q.c2.transpose() + q.b1 * q.d21.transpose());
@@ -276,19 +287,22 @@ HinfResult controller_at(const GeneralizedPlant& plant, const Prepared& q, doubl
   const double re = out.closed_loop_poles.real().maxCoeff();
   if (!(re < 0.0))
     throw gamma_not_attainable_error(synth_ref, "central controller does not stabilise",
-                                     "largest closed-loop real part " + detail::fmt(re) + at);
+                                     "the closed-loop poles must have real part < 0, got largest real part " + detail::fmt(re) + at);
   return out;
 }
 } // namespace
 
 double hinf_norm(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const MatrixXd& d) {
-  return norm_impl(a, b, c, d).norm;
+  return norm_impl(a, b, c, d, "").norm;
 }
 
-HinfNorm hinf_norm_peak(const StateSpace& sys) { return norm_impl(sys.A, sys.B, sys.C, sys.D); }
+HinfNorm hinf_norm_peak(const StateSpace& sys) { return norm_impl(sys.A, sys.B, sys.C, sys.D, "sys."); }
 
 HinfResult hinf_controller(const GeneralizedPlant& plant, double gamma) {
   check::positive(synth_ref, "gamma", gamma);
+  if (!std::isfinite(1.0 / (gamma * gamma)))
+    throw walters::domain_error(synth_ref, "gamma must be large enough that 1/gamma^2 is finite (about 1e-154), got " +
+                                               walters::format_value(gamma));
   const Prepared q = prepare(plant);
   return controller_at(plant, q, gamma);
 }
@@ -328,8 +342,8 @@ HinfResult hinf_synthesis(const GeneralizedPlant& plant, const HinfOptions& opti
       hi *= 2.0;
       if (hi > options.gamma_max)
         throw gamma_not_attainable_error(synth_ref, "no gamma attainable",
-                                         "every gamma up to gamma_max = " + detail::fmt(options.gamma_max) +
-                                             " fails the DGKF conditions");
+                                         "options.gamma_max must be at least the optimal gamma, got " +
+                                             detail::fmt(options.gamma_max) + " (every gamma up to it fails the DGKF conditions)");
       if (attainable(hi)) break;
       lo = hi;
     }

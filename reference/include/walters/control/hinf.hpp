@@ -67,7 +67,8 @@ struct HinfNorm {
 /// \param c \f$C\f$ (\f$p\times n\f$). \param d \f$D\f$ (\f$p\times m\f$).
 /// \return \f$\|G\|_\infty\f$.
 /// \throws dimension_error, non_finite_error, unstable_system_error (an eigenvalue of \f$A\f$
-///         with \f$\operatorname{Re}\lambda \ge 0\f$), convergence_error.
+///         with \f$\operatorname{Re}\lambda \ge 0\f$), convergence_error; walters::domain_error
+///         when the norm exceeds the double range.
 /// \see N. A. Bruinsma and M. Steinbuch, Systems Control Lett. 14 (1990) 287–293; S. Boyd,
 ///      V. Balakrishnan and P. Kabamba, Math. Control Signals Systems 2 (1989) 207–219.
 [[nodiscard]] double hinf_norm(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -85,7 +86,8 @@ struct HinfNorm {
 /// \param plant the generalised plant. \param gamma \f$\gamma > 0\f$.
 /// \return the controller, \f$X_\infty\f$, \f$Y_\infty\f$, the closed-loop poles.
 /// \throws dimension_error, non_finite_error, rank_deficient_error (\f$D_{12}\f$, \f$D_{21}\f$),
-///         walters::domain_error (\f$D_{11} \ne 0\f$, or \f$\gamma\f$ not finite and > 0),
+///         walters::domain_error (\f$D_{11} \ne 0\f$, or \f$\gamma\f$ not finite and > 0 or so
+///         small that \f$1/\gamma^2\f$ overflows),
 ///         not_stabilisable_error \f$(A, B_2)\f$, not_detectable_error \f$(A, C_2)\f$,
 ///         gamma_not_attainable_error (a DGKF condition fails; the message names it).
 [[nodiscard]] HinfResult hinf_controller(const GeneralizedPlant& plant, double gamma);
