@@ -14,11 +14,12 @@ namespace walters::control {
 
 namespace {
 void require_psd(const char* ref, const char* name, const Eigen::MatrixXd& m, bool definite) {
+  const std::string nm(name);
   const double asym = (m - m.transpose()).norm();
   if (asym > detail::symmetry_tol * m.norm())
-    throw covariance_error(ref, std::string(name) + " not symmetric",
-                           "||" + std::string(name) + " - " + name + "^T||_F = " + detail::fmt(asym) + " > " +
-                               detail::fmt(detail::symmetry_tol) + " ||" + name + "||_F");
+    throw covariance_error(ref, nm + " not symmetric",
+                           nm + " must be symmetric (||" + nm + " - " + nm + "^T||_F <= " + detail::fmt(detail::symmetry_tol) +
+                               " ||" + nm + "||_F), got ||" + nm + " - " + nm + "^T||_F = " + detail::fmt(asym));
   const Eigen::VectorXd ev =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(detail::symmetric_part(m), Eigen::EigenvaluesOnly).eigenvalues();
   const double hi = ev.maxCoeff(), lo = ev.minCoeff();
@@ -26,12 +27,13 @@ void require_psd(const char* ref, const char* name, const Eigen::MatrixXd& m, bo
   if (definite) {
     const double floor = static_cast<double>(m.rows()) * eps * std::abs(hi);
     if (!(lo > floor) || !(hi > 0.0))
-      throw covariance_error(ref, std::string(name) + " not positive definite",
-                             "smallest eigenvalue of " + std::string(name) + " is " + detail::fmt(lo) +
-                                 ", need > p eps lambda_max = " + detail::fmt(floor));
+      throw covariance_error(ref, nm + " not positive definite",
+                             nm + " must be symmetric positive definite (smallest eigenvalue > p eps lambda_max = " +
+                                 detail::fmt(floor) + "), got smallest eigenvalue " + detail::fmt(lo));
   } else if (lo < -1e-12 * std::max(hi, 0.0)) {
-    throw covariance_error(ref, std::string(name) + " not positive semidefinite",
-                           "smallest eigenvalue of " + std::string(name) + " is " + detail::fmt(lo) + ", need >= -1e-12 lambda_max");
+    throw covariance_error(ref, nm + " not positive semidefinite",
+                           nm + " must be symmetric positive semidefinite (smallest eigenvalue >= -1e-12 lambda_max), "
+                                "got smallest eigenvalue " + detail::fmt(lo));
   }
 }
 } // namespace
@@ -57,8 +59,8 @@ KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Ei
   const PbhResult det = pbh_observability(a, c, true);
   if (!det.passed)
     throw not_detectable_error(ref, "(A, C) not detectable",
-                               "mode lambda = " + detail::fmt(det.failing.front().eigenvalue) +
-                                   " is unobservable (sigma_min = " + detail::fmt(det.failing.front().sigma_min) +
+                               "(A, C) must be detectable, got mode lambda = " + detail::fmt(det.failing.front().eigenvalue) +
+                                   " unobservable (sigma_min = " + detail::fmt(det.failing.front().sigma_min) +
                                    " <= " + detail::fmt(det.threshold) + ") and not asymptotically stable");
   const Eigen::MatrixXd gwg = detail::symmetric_part(g * detail::symmetric_part(w) * g.transpose());
   CareOptions opts;

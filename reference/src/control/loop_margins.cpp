@@ -45,7 +45,8 @@ LoopMargins loop_margins(const StateSpace& loop) {
   const double worst = Eigen::EigenSolver<MatrixXd>(closed, false).eigenvalues().real().maxCoeff();
   if (!(worst < 0.0))
     throw unstable_system_error(ref, "nominal closed loop not stable",
-                                "largest real part of the eigenvalues of A - BC is " + detail::fmt(worst) + ", need < 0");
+                                "loop.A - loop.B loop.C must be Hurwitz (every eigenvalue with real part < 0), got "
+                                "largest real part " + detail::fmt(worst));
   LoopMargins out;
   out.worst_gain_upper = std::numeric_limits<double>::infinity();
   out.worst_phase_margin_deg = std::numeric_limits<double>::infinity();

@@ -46,6 +46,7 @@ LqgResult lqg_ltr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eige
                           "B and G must have " + std::to_string(a.rows()) + " rows, got " + detail::shape(b) + " and " +
                               detail::shape(g));
   detail::require_shape(ref, "W", w, g.cols(), g.cols());
+  detail::require_finite(ref, "W", w); // checked here: kalman() sees the augmented diag(W, q_ltr I)
   const Eigen::Index qn = g.cols(), m = b.cols();
   Eigen::MatrixXd ga(a.rows(), qn + m);
   ga << g, b;
