@@ -8,6 +8,7 @@
 #include "walters/maglev/ride_comfort.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 BOOST_AUTO_TEST_SUITE(test_ride_comfort)
@@ -36,6 +37,26 @@ BOOST_AUTO_TEST_CASE(table_3_values) {
     BOOST_TEST(std::abs(computed - r.wk1000) <= 0.01 * r.wk1000, "f = " << r.f << " Hz: " << computed);
   }
   BOOST_CHECK_THROW((void)mg::iso2631_wk(-1.0), walters::domain_error);
+}
+
+BOOST_AUTO_TEST_CASE(high_frequency_asymptote) {
+  // Far above the band H_h, H_s -> 1, H_l -> w2^2/s^2 and H_t -> w4^2/(w3 s) (Annex A factors),
+  // so W_k -> w2^2 w4^2/(w3 s^3) = +j w2^2 w4^2/(w3 w^3); at 1 MHz the corrections are
+  // O(f2/f) = 1e-4 relative.
+  const double two_pi = 2.0 * std::numbers::pi, w = two_pi * 1e6, w2 = two_pi * 100.0, w3 = two_pi * 12.5;
+  const double asymptote = w2 * w2 * w3 / (w * w * w); // w4 = w3
+  const auto wk = mg::iso2631_wk(1e6);
+  BOOST_TEST(std::abs(wk) == asymptote, boost::test_tools::tolerance(1e-3));
+  BOOST_TEST(std::arg(wk) == std::numbers::pi / 2.0, boost::test_tools::tolerance(1e-3));
+  // s^2 overflows above f ~ 1e153 Hz; the weighting there is finite and keeps falling (it
+  // was NaN from 1e154 Hz on).
+  double previous = std::abs(wk);
+  for (double f : {1e100, 1e154, 1e300, std::numeric_limits<double>::max()}) {
+    const auto v = mg::iso2631_wk(f);
+    BOOST_TEST((std::isfinite(v.real()) && std::isfinite(v.imag())), "f = " << f << " Hz: " << v);
+    BOOST_TEST(std::abs(v) <= previous, "f = " << f << " Hz");
+    previous = std::abs(v);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

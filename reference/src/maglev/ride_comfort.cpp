@@ -42,13 +42,23 @@ control::StateSpace series(const control::StateSpace& g1, const control::StateSp
 
 std::complex<double> iso2631_wk(double f_hz) {
   check::non_negative("ISO 2631-1 Annex A", "f_hz", f_hz);
-  const std::complex<double> s(0.0, two_pi * f_hz);
   const double w1 = two_pi * f1, w2 = two_pi * f2, w3 = two_pi * f3, w4 = two_pi * f4, w5 = two_pi * f5,
                w6 = two_pi * f6;
-  const auto hh = s * s / (s * s + w1 / q12 * s + w1 * w1);
-  const auto hl = w2 * w2 / (s * s + w2 / q12 * s + w2 * w2);
-  const auto ht = (1.0 + s / w3) / (1.0 + s / (q4 * w4) + s * s / (w4 * w4));
-  const auto hs = (s * s + w5 / q5 * s + w5 * w5) / (s * s + w6 / q6 * s + w6 * w6);
+  const double w = two_pi * f_hz; // inf for f_hz near DBL_MAX: then z = 0 below
+  if (w <= 1.0) {
+    const std::complex<double> s(0.0, w);
+    const auto hh = s * s / (s * s + w1 / q12 * s + w1 * w1);
+    const auto hl = w2 * w2 / (s * s + w2 / q12 * s + w2 * w2);
+    const auto ht = (1.0 + s / w3) / (1.0 + s / (q4 * w4) + s * s / (w4 * w4));
+    const auto hs = (s * s + w5 / q5 * s + w5 * w5) / (s * s + w6 / q6 * s + w6 * w6);
+    return hh * hl * ht * hs;
+  }
+  // The same factors divided through by s^2, in z = 1/s: s^2 overflows above f ~ 1e153 Hz.
+  const std::complex<double> z(0.0, -1.0 / w);
+  const auto hh = 1.0 / (1.0 + w1 / q12 * z + w1 * w1 * z * z);
+  const auto hl = w2 * w2 * z * z / (1.0 + w2 / q12 * z + w2 * w2 * z * z);
+  const auto ht = (z * z + z / w3) / (z * z + z / (q4 * w4) + 1.0 / (w4 * w4));
+  const auto hs = (1.0 + w5 / q5 * z + w5 * w5 * z * z) / (1.0 + w6 / q6 * z + w6 * w6 * z * z);
   return hh * hl * ht * hs;
 }
 
