@@ -1,5 +1,5 @@
 #pragma once
-// Probes and fuzz cases of walters::maglev (Sections 3.3.2, 5.1.1, 5.1.3).
+// Probes and fuzz cases of walters::maglev (Sections 3.3.2, 5.1.1, 5.1.3; ISO 2631-1 ride comfort).
 #include "arg_probes.hpp"
 #include "maglev_test_parameters.hpp"
 
@@ -8,6 +8,7 @@
 #include "walters/maglev/flexible_mode.hpp"
 #include "walters/maglev/maglev_parameters.hpp"
 #include "walters/maglev/maglev_state_space.hpp"
+#include "walters/maglev/ride_comfort.hpp"
 #include "walters/maglev/rigid_body_equations.hpp"
 #include "walters/maglev/surface_comparison.hpp"
 
@@ -73,6 +74,9 @@ inline Table maglev_table() {
       {"walters::maglev::lumped_surface_contribution", "Section 5.1.1", {"angle alpha", "got nan"}, [=] { (void)mg::lumped_surface_contribution(lumped, 2, nan); }},
       {"walters::maglev::surface_contribution", "Section 5.1.1", {"roll_sign", "got 2"}, [] { (void)mg::surface_contribution(0.0024, 500, 10, 4, 100, 3, 2, 0.1); }},
       {"walters::maglev::surface_contribution", "Section 5.1.1", {"density rho", "got 0"}, [] { (void)mg::surface_contribution(0.0, 500, 10, 4, 100, 3, 0, 0.1); }},
+      {"walters::maglev::iso2631_wk", "ISO 2631-1 Annex A", {"f_hz must be finite and >= 0", "got -1"}, [] { (void)mg::iso2631_wk(-1.0); }},
+      {"walters::maglev::iso2631_wk", "ISO 2631-1 Annex A", {"f_hz", "got nan"}, [=] { (void)mg::iso2631_wk(nan); }},
+      {"walters::maglev::iso2631_wk", "ISO 2631-1 Annex A", {"f_hz", "got inf"}, [=] { (void)mg::iso2631_wk(inf); }},
   };
   const auto fuzz_p = [=](Fuzz& f) {
     auto q = p;
@@ -119,6 +123,7 @@ inline Table maglev_table() {
          const auto fm = mg::lumped_surface_contribution(m, f.i(3), f.d(0.1)); r(fm.force), r(fm.moment); }},
       {"walters::maglev::surface_contribution", [](Fuzz& f, Result& r) {
          const auto fm = mg::surface_contribution(f.d(0.0024), f.d(500.0), f.d(10.0), f.d(4.0), f.d(100.0), f.d(3.0), f.i(1), f.d(0.1)); r(fm.force), r(fm.moment); }},
+      {"walters::maglev::iso2631_wk", [](Fuzz& f, Result& r) { r(mg::iso2631_wk(f.d(5.0))); }},
   };
   return t;
 }

@@ -6,7 +6,8 @@
 // std::exception, and nothing non-finite from a call that returned normally.
 //
 // Adding a public function: add a Probe and a FuzzCase to the table of its namespace
-// (probes_<namespace>.hpp), or, for a function that takes no input, a line in exemptions.txt.
+// (probes_<namespace>.hpp; probes_control_robust.hpp for the Section 6.2 control toolkit), or,
+// for a function that takes no input, a line in exemptions.txt.
 // Fuzz seed: WALTERS_FUZZ_SEED (default 20261216); runs per case scale with WALTERS_FUZZ_SCALE.
 #include <boost/test/unit_test.hpp>
 
@@ -14,6 +15,7 @@
 #include "probes_aero.hpp"
 #include "probes_annular.hpp"
 #include "probes_control.hpp"
+#include "probes_control_robust.hpp"
 #include "probes_core.hpp"
 #include "probes_linalg.hpp"
 #include "probes_maglev.hpp"
@@ -41,8 +43,9 @@ namespace {
 const std::vector<wa::Table>& tables() {
   static const std::vector<wa::Table> all = {wa::core_table(),    wa::aero_table(),
                                              wa::annular_table(), wa::vortex_table(),
-                                             wa::control_table(), wa::towed_table(),
-                                             wa::maglev_table(), wa::linalg_table()};
+                                             wa::control_table(), wa::control_robust_table(),
+                                             wa::towed_table(),   wa::maglev_table(),
+                                             wa::linalg_table()};
   return all;
 }
 
@@ -318,6 +321,7 @@ BOOST_AUTO_TEST_CASE(aero) { run_probes("aero"); }
 BOOST_AUTO_TEST_CASE(annular) { run_probes("annular"); }
 BOOST_AUTO_TEST_CASE(vortex) { run_probes("vortex"); }
 BOOST_AUTO_TEST_CASE(control) { run_probes("control"); }
+BOOST_AUTO_TEST_CASE(control_robust) { run_probes("control_robust"); }
 BOOST_AUTO_TEST_CASE(towed) { run_probes("towed"); }
 BOOST_AUTO_TEST_CASE(maglev) { run_probes("maglev"); }
 BOOST_AUTO_TEST_CASE(linalg) { run_probes("linalg"); }
@@ -411,6 +415,7 @@ BOOST_AUTO_TEST_CASE(aero) { run_fuzz("aero"); }
 BOOST_AUTO_TEST_CASE(annular) { run_fuzz("annular"); }
 BOOST_AUTO_TEST_CASE(vortex) { run_fuzz("vortex"); }
 BOOST_AUTO_TEST_CASE(control) { run_fuzz("control"); }
+BOOST_AUTO_TEST_CASE(control_robust) { run_fuzz("control_robust"); }
 BOOST_AUTO_TEST_CASE(towed) { run_fuzz("towed"); }
 BOOST_AUTO_TEST_CASE(maglev) { run_fuzz("maglev"); }
 BOOST_AUTO_TEST_CASE(linalg) { run_fuzz("linalg"); }
