@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "hinf_test_plant.hpp"
+#include "walters/linalg/lapack.hpp"
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/hinf.hpp"
 #include "walters/control/kalman.hpp"
@@ -77,7 +78,7 @@ BOOST_AUTO_TEST_CASE(hamiltonian_eigenvalue_at_a_singular_value) {
   MatrixXd h(4, 4);
   h << a, b * b.transpose() / gamma, -c.transpose() * c / gamma, -a.transpose();
   const Eigen::MatrixXcd m = h.cast<cd>() - cd(0.0, w0) * Eigen::MatrixXcd::Identity(4, 4);
-  const double smin = Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(3);
+  const double smin = walters::linalg::complex_singular_values(m)(3);
   BOOST_TEST(smin <= 1e-12 * h.norm());
 }
 

@@ -8,7 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <Eigen/Eigenvalues>
+#include "walters/linalg/lapack.hpp"
 
 #include <random>
 
@@ -55,7 +55,7 @@ BENCHMARK(bm_lqg)->Arg(6)->Arg(30)->Unit(benchmark::kMillisecond);
 void bm_hinf_norm(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   Problem p = make_problem(n);
-  const double shift = Eigen::EigenSolver<Eigen::MatrixXd>(p.A, false).eigenvalues().real().maxCoeff() + 0.5;
+  const double shift = walters::linalg::eigenvalues(p.A).real().maxCoeff() + 0.5;
   p.A -= shift * Eigen::MatrixXd::Identity(n, n);
   double norm = 0.0;
   for (auto _ : state) {

@@ -2,6 +2,7 @@
 // the CARE of Section 3.3.3, the filter Riccati residual and every precondition.
 #include <boost/test/unit_test.hpp>
 
+#include "walters/linalg/lapack.hpp"
 #include "walters/control/care.hpp"
 #include "walters/control/kalman.hpp"
 #include "walters/control/synthesis_errors.hpp"
@@ -50,7 +51,7 @@ BOOST_AUTO_TEST_CASE(duality_with_the_care) {
   const MatrixXd res = a * k.P + k.P * a.transpose() + g * w * g.transpose() - k.P * c.transpose() * v.inverse() * c * k.P;
   BOOST_TEST(res.norm() <= 1e-10 * (1.0 + a.norm() * k.P.norm() + k.P.squaredNorm() * c.squaredNorm() / 0.1));
   BOOST_TEST(k.estimator_poles.real().maxCoeff() < 0.0);
-  BOOST_TEST(Eigen::SelfAdjointEigenSolver<MatrixXd>(k.P).eigenvalues().minCoeff() >= -1e-12 * k.P.norm());
+  BOOST_TEST(walters::linalg::symmetric_eigenvalues(k.P).minCoeff() >= -1e-12 * k.P.norm());
 }
 
 BOOST_AUTO_TEST_CASE(filter_is_the_minimum_variance_gain) {

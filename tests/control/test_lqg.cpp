@@ -10,7 +10,7 @@
 #include "walters/control/synthesis_errors.hpp"
 #include "walters/error.hpp"
 
-#include <Eigen/Eigenvalues>
+#include "walters/linalg/lapack.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +37,7 @@ std::vector<cd> sorted(const Eigen::VectorXcd& v) {
 bool doyle_stable(const ctl::LqgResult& r, const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, double m) {
   MatrixXd mm(4, 4);
   mm << a, -m * b * r.K, r.L * c, a - b * r.K - r.L * c;
-  return Eigen::EigenSolver<MatrixXd>(mm, false).eigenvalues().real().maxCoeff() < 0.0;
+  return walters::linalg::eigenvalues(mm).real().maxCoeff() < 0.0;
 }
 } // namespace
 
@@ -51,7 +51,7 @@ BOOST_AUTO_TEST_CASE(separation_principle) {
     const MatrixXd q = MatrixXd::Identity(4, 4), r = MatrixXd::Identity(2, 2);
     const auto res = ctl::lqg(a, b, c, q, r, g, MatrixXd::Identity(3, 3), 0.5 * MatrixXd::Identity(2, 2));
     Eigen::VectorXcd both(8);
-    both << Eigen::EigenSolver<MatrixXd>(a - b * res.K).eigenvalues(), Eigen::EigenSolver<MatrixXd>(a - res.L * c).eigenvalues();
+    both << walters::linalg::eigenvalues(a - b * res.K), walters::linalg::eigenvalues(a - res.L * c);
     const auto x = sorted(res.closed_loop_poles), y = sorted(both);
     for (std::size_t i = 0; i < x.size(); ++i) BOOST_TEST(std::abs(x[i] - y[i]) <= 1e-8 * (1.0 + std::abs(y[i])));
     // close_loop() of plant and controller gives the same poles.

@@ -4,10 +4,8 @@
 #include "walters/control/stabilisability.hpp"
 #include "walters/control/synthesis_errors.hpp"
 #include "walters/error.hpp"
+#include "walters/linalg/lapack.hpp"
 #include "validate.hpp"
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -31,11 +29,11 @@ double sigma_max_at(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, con
   m.diagonal().array() += cd(0.0, omega);
   const MatrixXcd g = c.cast<cd>() * m.partialPivLu().solve(b.cast<cd>()) + d.cast<cd>();
   (void)n;
-  return Eigen::JacobiSVD<MatrixXcd>(g).singularValues()(0);
+  return linalg::complex_singular_values(g)(0);
 }
 
 void require_stable(const char* ref, const std::string& name, const MatrixXd& a) {
-  const VectorXcd ev = Eigen::EigenSolver<MatrixXd>(a, false).eigenvalues();
+  const VectorXcd ev = detail::spectrum(a);
   Eigen::Index at = 0;
   const double worst = ev.real().maxCoeff(&at);
   if (!(worst < 0.0))
@@ -61,7 +59,7 @@ HinfNorm norm_impl(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, cons
   require_stable(ref, in + "A", a);
   const Eigen::Index m = b.cols(), p = c.rows();
   // Initial lower bound: D, G(0) and G at the pole of the largest |Im/Re|/|lambda|.
-  const VectorXcd ev = Eigen::EigenSolver<MatrixXd>(a, false).eigenvalues();
+  const VectorXcd ev = detail::spectrum(a);
   double omega_p = 0.0, best = -1.0;
   bool complex_pole = false;
   for (const cd& l : ev)
@@ -71,7 +69,7 @@ HinfNorm norm_impl(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, cons
     }
   if (!complex_pole) omega_p = ev.cwiseAbs().minCoeff();
   HinfNorm out;
-  const double sd = d.size() ? Eigen::JacobiSVD<MatrixXd>(d).singularValues()(0) : 0.0;
+  const double sd = d.size() ? linalg::singular_values(d)(0) : 0.0;
   out.norm = sd;
   out.omega = std::numeric_limits<double>::infinity();
   for (const double w : {0.0, omega_p}) {
@@ -90,7 +88,7 @@ HinfNorm norm_impl(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, cons
     h.topRightCorner(n, n) = -gamma * b * rl.solve(b.transpose());
     h.bottomLeftCorner(n, n) = gamma * c.transpose() * sl.solve(c);
     h.bottomRightCorner(n, n) = -a.transpose() + c.transpose() * d * rl.solve(b.transpose());
-    const VectorXcd he = Eigen::EigenSolver<MatrixXd>(h, false).eigenvalues();
+    const VectorXcd he = detail::spectrum(h);
     const double scale = h.norm();
     std::vector<double> w;
     for (const cd& l : he)
@@ -136,8 +134,8 @@ MatrixXd riccati(const MatrixXd& a, const MatrixXd& s, const MatrixXd& q, const 
                                      "its eigenvalues must have |Re lambda| > 1e-9 ||H||_F = " + detail::fmt(1e-9 * hn) +
                                          ", got min |Re lambda| = " + detail::fmt(sch.min_abs_real) + at);
   const MatrixXd u11 = sch.U.topLeftCorner(n, n), u21 = sch.U.bottomLeftCorner(n, n);
-  const Eigen::JacobiSVD<MatrixXd> sv(u11);
-  const double rc = sv.singularValues()(n - 1) / sv.singularValues()(0);
+  const Eigen::VectorXd sv = linalg::singular_values(u11);
+  const double rc = sv(n - 1) / sv(0);
   if (!(rc > 1e-12))
     throw gamma_not_attainable_error(synth_ref, which + " stable subspace is not a graph",
                                      "rcond(U11) must be > 1e-12, got " + detail::fmt(rc) + at);
@@ -152,8 +150,9 @@ MatrixXd riccati(const MatrixXd& a, const MatrixXd& s, const MatrixXd& q, const 
 }
 
 MatrixXd inv_sqrt(const MatrixXd& m) {
-  const Eigen::SelfAdjointEigenSolver<MatrixXd> es(detail::symmetric_part(m));
-  return es.eigenvectors() * es.eigenvalues().cwiseSqrt().cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+  // m is symmetric positive definite (checked by the caller), so its SVD is U S U^T.
+  const linalg::ThinSvd sv = linalg::thin_svd(detail::symmetric_part(m));
+  return sv.U * sv.s.cwiseSqrt().cwiseInverse().asDiagonal() * sv.U.transpose();
 }
 
 struct Prepared {
@@ -163,11 +162,11 @@ struct Prepared {
 };
 
 void require_full_rank(const MatrixXd& m, bool columns, const char* name) {
-  const Eigen::JacobiSVD<MatrixXd> sv(m);
+  const Eigen::VectorXd sv = linalg::singular_values(m);
   const Eigen::Index need = columns ? m.cols() : m.rows();
   const Eigen::Index have = std::min(m.rows(), m.cols());
-  const double hi = have ? sv.singularValues()(0) : 0.0;
-  const double lo = have ? sv.singularValues()(have - 1) : 0.0;
+  const double hi = have ? sv(0) : 0.0;
+  const double lo = have ? sv(have - 1) : 0.0;
   if (have < need || !(lo > 1e-10 * hi) || !(hi > 0.0))
     throw rank_deficient_error(synth_ref, std::string(name) + (columns ? " lacks full column rank" : " lacks full row rank"),
                                std::string(name) + (columns ? " must have full column rank" : " must have full row rank") +
@@ -243,7 +242,7 @@ HinfResult controller_at(const GeneralizedPlant& plant, const Prepared& q, doubl
                              q.b1 * (iw - q.d21.transpose() * q.d21) * q.b1.transpose(), "Y_inf", gamma);
   const std::string at = " at gamma = " + detail::fmt(gamma);
   const auto lam_min = [](const MatrixXd& m) {
-    return Eigen::SelfAdjointEigenSolver<MatrixXd>(m, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+    return linalg::symmetric_eigenvalues(detail::symmetric_part(m)).minCoeff();
   };
   const double xm = lam_min(x), ym = lam_min(y);
   if (xm < -1e-9 * std::max(1.0, x.norm()))
@@ -252,7 +251,7 @@ HinfResult controller_at(const GeneralizedPlant& plant, const Prepared& q, doubl
   if (ym < -1e-9 * std::max(1.0, y.norm()))
     throw gamma_not_attainable_error(synth_ref, "Y_inf not positive semidefinite",
                                      "lambda_min(Y_inf) must be >= -1e-9 max(1, ||Y_inf||_F), got " + detail::fmt(ym) + at);
-  const VectorXcd xy = Eigen::EigenSolver<MatrixXd>(x * y, false).eigenvalues();
+  const VectorXcd xy = detail::spectrum(x * y);
   const double rho = xy.cwiseAbs().maxCoeff();
   if (!(rho < gamma * gamma * (1.0 - 1e-9)))
     throw gamma_not_attainable_error(synth_ref, "spectral radius condition fails",
@@ -283,7 +282,7 @@ HinfResult controller_at(const GeneralizedPlant& plant, const Prepared& q, doubl
   p.D.resize(p.C.rows(), p.B.cols());
   p.D << plant.D11, plant.D12, plant.D21, plant.D22;
   const StateSpace cl = close_loop(p, out.controller, plant.B1.cols(), plant.C1.rows());
-  out.closed_loop_poles = Eigen::EigenSolver<MatrixXd>(cl.A, false).eigenvalues();
+  out.closed_loop_poles = detail::spectrum(cl.A);
   const double re = out.closed_loop_poles.real().maxCoeff();
   if (!(re < 0.0))
     throw gamma_not_attainable_error(synth_ref, "central controller does not stabilise",

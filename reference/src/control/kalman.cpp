@@ -5,7 +5,6 @@
 #include "walters/control/synthesis_errors.hpp"
 #include "validate.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <limits>
@@ -21,7 +20,7 @@ void require_psd(const char* ref, const char* name, const Eigen::MatrixXd& m, bo
                            nm + " must be symmetric (||" + nm + " - " + nm + "^T||_F <= " + detail::fmt(detail::symmetry_tol) +
                                " ||" + nm + "||_F), got ||" + nm + " - " + nm + "^T||_F = " + detail::fmt(asym));
   const Eigen::VectorXd ev =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(detail::symmetric_part(m), Eigen::EigenvaluesOnly).eigenvalues();
+      linalg::symmetric_eigenvalues(detail::symmetric_part(m));
   const double hi = ev.maxCoeff(), lo = ev.minCoeff();
   const double eps = std::numeric_limits<double>::epsilon();
   if (definite) {
@@ -79,7 +78,7 @@ KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Ei
   KalmanResult out;
   out.P = alpha * detail::symmetric_part(dual.K);
   out.L = Eigen::LLT<Eigen::MatrixXd>(detail::symmetric_part(v)).solve(c * out.P).transpose();
-  out.estimator_poles = Eigen::EigenSolver<Eigen::MatrixXd>(a - out.L * c, false).eigenvalues();
+  out.estimator_poles = detail::spectrum(a - out.L * c);
   out.relative_residual = dual.relative_residual;
   return out;
 }

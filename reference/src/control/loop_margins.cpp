@@ -3,7 +3,6 @@
 #include "walters/control/synthesis_errors.hpp"
 #include "validate.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <complex>
@@ -17,8 +16,8 @@ using Eigen::MatrixXcd;
 using Eigen::MatrixXd;
 
 bool stable(const MatrixXcd& m) {
-  const Eigen::VectorXcd ev = Eigen::ComplexEigenSolver<MatrixXcd>(m, false).eigenvalues();
-  return ev.real().maxCoeff() < 0.0;
+  if (m.size() == 0) return true; // no state, nothing to destabilise
+  return linalg::complex_eigenvalues(m).real().maxCoeff() < 0.0;
 }
 
 // Smallest parameter t in (t_ok, t_bad] at which `unstable(t)` holds, by bisection, given that
@@ -42,7 +41,7 @@ LoopMargins loop_margins(const StateSpace& loop) {
     throw dimension_error(ref, "loop not strictly proper", "loop.D must be zero, got max |D_ij| = " +
                                                                detail::fmt(loop.D.cwiseAbs().maxCoeff()));
   const MatrixXd closed = loop.A - loop.B * loop.C;
-  const double worst = Eigen::EigenSolver<MatrixXd>(closed, false).eigenvalues().real().maxCoeff();
+  const double worst = detail::spectrum(closed).real().maxCoeff();
   if (!(worst < 0.0))
     throw unstable_system_error(ref, "nominal closed loop not stable",
                                 "loop.A - loop.B loop.C must be Hurwitz (every eigenvalue with real part < 0), got "

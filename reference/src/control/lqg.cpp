@@ -5,7 +5,6 @@
 #include "walters/error.hpp"
 #include "validate.hpp"
 
-#include <Eigen/Eigenvalues>
 
 namespace walters::control {
 
@@ -31,7 +30,7 @@ LqgResult lqg(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::M
   const Eigen::Index n = a.rows();
   Eigen::MatrixXd loop(2 * n, 2 * n);
   loop << a, -b * out.K, out.L * c, out.controller.A;
-  out.closed_loop_poles = Eigen::EigenSolver<Eigen::MatrixXd>(loop, false).eigenvalues();
+  out.closed_loop_poles = detail::spectrum(loop);
   return out;
 }
 

@@ -4,7 +4,6 @@
 #include "walters/control/synthesis_errors.hpp"
 #include "validate.hpp"
 
-#include <Eigen/Eigenvalues>
 
 #include <string>
 
@@ -111,7 +110,7 @@ Eigen::VectorXcd poles(const StateSpace& sys) {
   constexpr const char* ref = "Section 6.2 poles";
   detail::require_nonempty_square(ref, "sys.A", sys.A);
   detail::require_finite(ref, "sys.A", sys.A);
-  return Eigen::EigenSolver<Eigen::MatrixXd>(sys.A, false).eigenvalues();
+  return detail::spectrum(sys.A);
 }
 
 double h2_norm(const StateSpace& sys) {
@@ -120,7 +119,7 @@ double h2_norm(const StateSpace& sys) {
   if (sys.D.cwiseAbs().maxCoeff() != 0.0)
     throw dimension_error(ref, "not strictly proper",
                           "sys.D must be zero for a finite H2 norm, got max |D_ij| = " + detail::fmt(sys.D.cwiseAbs().maxCoeff()));
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(sys.A, false).eigenvalues();
+  const Eigen::VectorXcd ev = detail::spectrum(sys.A);
   const double worst = ev.real().maxCoeff();
   if (!(worst < 0.0))
     throw unstable_system_error(ref, "system not stable",

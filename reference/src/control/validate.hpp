@@ -4,6 +4,7 @@
 
 #include "walters/control/errors.hpp"
 #include "walters/error.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include <Eigen/Dense>
 
@@ -62,5 +63,11 @@ inline double require_finite_result(std::string_view ref, std::string_view what,
 
 /// (M + M^T)/2.
 inline Eigen::MatrixXd symmetric_part(const Eigen::MatrixXd& m) { return 0.5 * (m + m.transpose()); }
+
+/// Eigenvalues of a square matrix through LAPACK (linalg::eigenvalues, dgeev), and none for a
+/// 0x0 one (a static system has no poles).
+inline Eigen::VectorXcd spectrum(const Eigen::MatrixXd& a) {
+  return a.size() == 0 ? Eigen::VectorXcd() : linalg::eigenvalues(a);
+}
 
 } // namespace walters::control::detail
