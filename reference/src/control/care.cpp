@@ -16,26 +16,32 @@ namespace walters::control {
 
 namespace detail {
 
-Eigen::MatrixXd riccati_s(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r) {
+Eigen::MatrixXd riccati_factor(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r) {
   const Eigen::LLT<Eigen::MatrixXd> llt(symmetric_part(r));
-  const Eigen::MatrixXd y = llt.matrixL().solve(b.transpose()); // L^{-1} B^T
+  return llt.matrixL().solve(b.transpose()); // L^{-1} B^T
+}
+
+Eigen::MatrixXd riccati_s(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r) {
+  const Eigen::MatrixXd y = riccati_factor(b, r);
   return y.transpose() * y;
 }
 
-Eigen::MatrixXd residual_s(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
-                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& k) {
+CareResidual residual_y(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
+                        const Eigen::MatrixXd& q, const Eigen::MatrixXd& k) {
+  CareResidual out;
   const Eigen::MatrixXd ka = k * a;
-  return ka + ka.transpose() + q - k * s * k;
-}
-
-double relative_residual_s(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
-                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& k) {
-  const Eigen::MatrixXd ka = k * a;
+  const Eigen::MatrixXd yk = y * k;
+  out.r = ka + ka.transpose() + q;
+  out.r.noalias() -= yk.transpose() * yk;
   const double kn = k.norm();
-  const double num = (ka + ka.transpose() + q - k * s * k).norm();
-  const double den = q.norm() + 2.0 * a.norm() * kn + s.norm() * kn * kn;
-  if (den == 0.0) return num == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
-  return num / den;
+  const double num = out.r.norm();
+  // ||S||_F = ||Y^T Y||_F = ||Y Y^T||_F (m x m).
+  const double den = q.norm() + 2.0 * a.norm() * kn + (y * y.transpose()).norm() * kn * kn;
+  if (den == 0.0)
+    out.relative = num == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  else
+    out.relative = num / den;
+  return out;
 }
 
 Eigen::MatrixXd hamiltonian(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
@@ -114,6 +120,41 @@ Eigen::VectorXd symplectic_balance(const Eigen::MatrixXd& a, const Eigen::Matrix
 
 bool hurwitz(const Eigen::VectorXcd& poles) { return (poles.real().array() < 0.0).all(); }
 
+// A - S K with S = Y^T Y.
+Eigen::MatrixXd closed_loop(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
+                            const Eigen::MatrixXd& k) {
+  Eigen::MatrixXd f = a;
+  f.noalias() -= y.transpose() * (y * k);
+  return f;
+}
+
+// Newton correction from the Hamiltonian's ordered Schur form instead of a new Schur
+// decomposition of A - SK. With H~ [U11; U21] = [U11; U21] T11 (balanced H~, T11 the stable
+// quasi-triangular block) and K = D^-1 U21 U11^-1 D^-1, A - SK = V T11 V^-1, V = D U11, up to
+// the rounding of the Schur form (amplified by the condition of U11). The Newton equation
+// (A - SK)^T Delta + Delta (A - SK) = -R(K) becomes T11^T Y + Y T11 = -V^T R(K) V with
+// Delta = V^-T Y V^-1: one quasi-triangular Sylvester solve (dtrsyl) and four O(n^3) products.
+// Empty when dtrsyl perturbs or scales (the caller then takes the exact step).
+Eigen::MatrixXd schur_newton_delta(const Eigen::MatrixXd& t11, const Eigen::MatrixXd& u11,
+                                   const Eigen::PartialPivLU<Eigen::MatrixXd>& lu_u11t,
+                                   const Eigen::VectorXd& d, const Eigen::MatrixXd& r) {
+  const Eigen::MatrixXd rb = d.asDiagonal() * r * d.asDiagonal();
+  const Eigen::MatrixXd ru = rb * u11;
+  Eigen::MatrixXd c(u11.cols(), u11.cols());
+  c.noalias() = -(u11.transpose() * ru);
+  double scale = 1.0;
+  Eigen::MatrixXd yv;
+  try {
+    yv = linalg::solve_sylvester_quasi_triangular(t11, t11, c, true, false, 1, scale);
+  } catch (const linalg::lapack_error&) {
+    return {};
+  }
+  if (!(scale == 1.0)) return {};
+  const Eigen::MatrixXd w = lu_u11t.solve(yv);                        // U11^-T Y
+  const Eigen::MatrixXd z = lu_u11t.solve(w.transpose()).transpose(); // U11^-T Y U11^-1
+  return d.cwiseInverse().asDiagonal() * z * d.cwiseInverse().asDiagonal();
+}
+
 } // namespace
 
 Eigen::MatrixXd care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -122,8 +163,8 @@ Eigen::MatrixXd care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   detail::check_care_problem(ref, a, b, q, r);
   detail::require_shape(ref, "K", k, a.rows(), a.rows());
   detail::require_finite(ref, "K", k);
-  return detail::require_finite_result(ref, "residual R(K)",
-                                       detail::residual_s(a, detail::riccati_s(b, r), q, k));
+  return detail::require_finite_result(
+      ref, "residual R(K)", detail::residual_y(a, detail::riccati_factor(b, r), q, k).r);
 }
 
 double care_relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -134,7 +175,7 @@ double care_relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   detail::require_finite(ref, "K", k);
   return detail::require_finite_result(
       ref, "relative residual",
-      detail::relative_residual_s(a, detail::riccati_s(b, r), detail::symmetric_part(q), k));
+      detail::residual_y(a, detail::riccati_factor(b, r), detail::symmetric_part(q), k).relative);
 }
 
 CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -148,16 +189,19 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   detail::require_pbh_tolerance(ref, "options.pbh", options.pbh.rank, options.pbh.stability);
   const Eigen::Index n = a.rows();
   const Eigen::MatrixXd q = detail::symmetric_part(q_in);
-  const Eigen::MatrixXd s = detail::riccati_s(b, r);
+  // S = Y^T Y, Y = L^{-1} B^T: the residual and A - SK use the factor (O(n^2 m)).
+  const Eigen::MatrixXd y = detail::riccati_factor(b, r);
+  const Eigen::MatrixXd s = y.transpose() * y;
   const Eigen::VectorXd d =
       options.balance ? symplectic_balance(a, s, q) : Eigen::VectorXd::Ones(n);
-  const Eigen::MatrixXd ab = d.cwiseInverse().asDiagonal() * a * d.asDiagonal();
-  const Eigen::MatrixXd sb = d.cwiseInverse().asDiagonal() * s * d.cwiseInverse().asDiagonal();
+  const Eigen::VectorXd dinv = d.cwiseInverse();
+  const Eigen::MatrixXd ab = dinv.asDiagonal() * a * d.asDiagonal();
+  const Eigen::MatrixXd sb = dinv.asDiagonal() * s * dinv.asDiagonal();
   const Eigen::MatrixXd qb = d.asDiagonal() * q * d.asDiagonal();
   // The existence conditions are tested on the balanced data: a diagonal state scaling does
   // not change stabilisability or detectability, but it makes the relative PBH threshold
   // meaningful for badly scaled states.
-  detail::require_stabilisable(ref, ab, d.cwiseInverse().asDiagonal() * b, options.pbh.rank,
+  detail::require_stabilisable(ref, ab, dinv.asDiagonal() * b, options.pbh.rank,
                                options.pbh.stability);
   if (options.require_detectable)
     detail::require_detectable(ref, ab, qb, options.pbh.rank, options.pbh.stability);
@@ -185,31 +229,45 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                             "U11 has reciprocal condition " + detail::fmt(rcond) +
                                 " (no stabilising solution at working precision)");
   const Eigen::MatrixXd kb = detail::symmetric_part(lu.solve(u21.transpose()).transpose());
-  Eigen::MatrixXd k = detail::symmetric_part(d.cwiseInverse().asDiagonal() * kb *
-                                             d.cwiseInverse().asDiagonal());
+  Eigen::MatrixXd k = detail::symmetric_part(dinv.asDiagonal() * kb * dinv.asDiagonal());
 
-  double rel = detail::relative_residual_s(a, s, q, k);
-  out.schur_relative_residual = rel;
+  detail::CareResidual res = detail::residual_y(a, y, q, k);
+  out.schur_relative_residual = res.relative;
   const double target = 4.0 * std::numeric_limits<double>::epsilon();
   // The first Newton step is always tried (it can improve K's forward accuracy even when the
   // residual is already at rounding level); later steps while the residual keeps falling.
-  for (int step = 0; step < options.max_newton_steps && (step == 0 || rel > target); ++step) {
+  // The first step is taken with the Hamiltonian's Schur form (schur_newton_delta()); if that
+  // is not accepted, or for later steps, the exact Newton step solves the Lyapunov equation
+  // of A - SK by its own Schur form.
+  for (int step = 0; step < options.max_newton_steps && (step == 0 || res.relative > target);
+       ++step) {
+    const auto accept = [&](const Eigen::MatrixXd& delta) {
+      if (delta.size() == 0) return false;
+      Eigen::MatrixXd k_new = detail::symmetric_part(k + delta);
+      detail::CareResidual res_new = detail::residual_y(a, y, q, k_new);
+      if (!(res_new.relative < res.relative) &&
+          !(step == 0 && res_new.relative <= std::max(2.0 * res.relative, target)))
+        return false;
+      k = std::move(k_new);
+      res = std::move(res_new);
+      ++out.newton_steps;
+      return true;
+    };
+    if (step == 0 &&
+        accept(schur_newton_delta(schur.T.topLeftCorner(n, n), u11, lu, d, res.r)))
+      continue;
     Eigen::MatrixXd delta;
     try {
-      delta = solve_lyapunov(a - s * k, detail::residual_s(a, s, q, k));
+      delta = solve_lyapunov(closed_loop(a, y, k), res.r);
     } catch (const convergence_error&) {
       break;
     }
-    const Eigen::MatrixXd k_new = detail::symmetric_part(k + delta);
-    const double rel_new = detail::relative_residual_s(a, s, q, k_new);
-    if (!(rel_new < rel) && !(step == 0 && rel_new <= std::max(2.0 * rel, target))) break;
-    k = k_new;
-    rel = rel_new;
-    ++out.newton_steps;
+    if (!accept(delta)) break;
   }
+  const double rel = res.relative;
   out.K = k;
   out.relative_residual = rel;
-  out.closed_loop_poles = linalg::eigenvalues(a - s * k);
+  out.closed_loop_poles = linalg::eigenvalues(closed_loop(a, y, k));
   if (!(rel <= options.residual_tolerance))
     throw convergence_error(ref, "CARE residual above tolerance",
                             "relative residual " + detail::fmt(rel) + " > " +

@@ -58,7 +58,7 @@ IterativeCareSolution solve_care_sign(const Eigen::MatrixXd& a, const Eigen::Mat
   lhs << z.topRightCorner(n, n), z.bottomRightCorner(n, n) + Eigen::MatrixXd::Identity(n, n);
   rhs << z.topLeftCorner(n, n) + Eigen::MatrixXd::Identity(n, n), z.bottomLeftCorner(n, n);
   out.K = detail::symmetric_part(lhs.colPivHouseholderQr().solve(-rhs));
-  out.relative_residual = detail::relative_residual_s(a, s, q, out.K);
+  out.relative_residual = detail::residual_y(a, detail::riccati_factor(b, r), q, out.K).relative;
   if (!hurwitz(a - s * out.K))
     throw convergence_error(ref, "solution not stabilising", "A - B R^-1 B^T K is not Hurwitz");
   return out;
@@ -76,7 +76,6 @@ IterativeCareSolution solve_care_newton_kleinman(const Eigen::MatrixXd& a,
   check::at_least(ref, "max_iterations", max_iterations, 1);
   const Eigen::MatrixXd q = detail::symmetric_part(q_in);
   const Eigen::MatrixXd rs = detail::symmetric_part(r);
-  const Eigen::MatrixXd s = detail::riccati_s(b, r);
   const Eigen::LLT<Eigen::MatrixXd> llt(rs);
   if (!hurwitz(a - b * g0))
     throw convergence_error(ref, "initial gain not stabilising", "A - B G0 is not Hurwitz");
@@ -105,7 +104,7 @@ IterativeCareSolution solve_care_newton_kleinman(const Eigen::MatrixXd& a,
     }
     change_old = change;
   }
-  const double best = detail::relative_residual_s(a, s, q, out.K);
+  const double best = detail::residual_y(a, detail::riccati_factor(b, r), q, out.K).relative;
   if (!settled)
     throw convergence_error(ref, "Newton-Kleinman iteration did not settle",
                             std::to_string(max_iterations) + " iterations, relative residual " +

@@ -5,16 +5,22 @@
 
 namespace walters::control::detail {
 
-/// S = B R^{-1} B^T via the Cholesky factor of R (exactly symmetric).
+/// Y = L^{-1} B^T (m x n) with R = L L^T (Cholesky of the symmetric part of R): S = Y^T Y.
+Eigen::MatrixXd riccati_factor(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r);
+
+/// S = B R^{-1} B^T = Y^T Y via the Cholesky factor of R (exactly symmetric).
 Eigen::MatrixXd riccati_s(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r);
 
-/// Residual K A + A^T K + Q - K S K (no argument checks).
-Eigen::MatrixXd residual_s(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
-                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& k);
+/// The CARE residual of a candidate K and its relative size.
+struct CareResidual {
+  Eigen::MatrixXd r;     ///< R(K) = K A + A^T K + Q - K S K.
+  double relative = 0.0; ///< ||R||_F / (||Q||_F + 2 ||A||_F ||K||_F + ||S||_F ||K||_F^2).
+};
 
-/// Relative residual (see care_relative_residual) given S (no argument checks).
-double relative_residual_s(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
-                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& k);
+/// R(K) with S = Y^T Y in factored form (K S K = (Y K)^T (Y K): O(n^2 m), and no rounding of
+/// S itself), and the relative residual of care_relative_residual() (no argument checks).
+CareResidual residual_y(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
+                        const Eigen::MatrixXd& q, const Eigen::MatrixXd& k);
 
 /// Hamiltonian [A, -S; -Q, -A^T].
 Eigen::MatrixXd hamiltonian(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,

@@ -10,8 +10,13 @@
 /// (stable_ordered_schur()), and \f$K = U_{21}U_{11}^{-1}\f$ from the stable invariant
 /// subspace \f$\operatorname{span}[U_{11}; U_{21}]\f$. Newton (Kleinman) correction steps
 /// \f$(A-SK)^T\Delta + \Delta(A-SK) = -\mathcal{R}(K)\f$, \f$S = BR^{-1}B^T\f$, then refine
-/// \f$K\f$ while the residual falls. Derivation: \ref derivation_lqr. Tests:
-/// tests/control/test_care.cpp, tests/control/test_care_hard.cpp.
+/// \f$K\f$ while the residual falls. The first step reuses the Schur form:
+/// \f$A - SK = V T_{11} V^{-1}\f$ with \f$V = DU_{11}\f$ (up to the rounding of the Schur
+/// form), so it costs one quasi-triangular Sylvester solve; if it does not reduce the residual,
+/// and for any later step, the Lyapunov equation is solved with its own Schur form.
+/// \f$S\f$ enters the residual in factored form, \f$KSK = (YK)^T(YK)\f$ with
+/// \f$Y = L^{-1}B^T\f$, \f$R = LL^T\f$ (see care_relative_residual()). Derivation:
+/// \ref derivation_lqr. Tests: tests/control/test_care.cpp, tests/control/test_care_hard.cpp.
 
 #include "walters/control/stabilisability.hpp"
 
@@ -68,8 +73,10 @@ struct CareSolution {
 /// a normwise backward-error measure: the denominator bounds the terms of the equation, so
 /// the quotient is of the order of \f$\varepsilon\f$ when \f$K\f$ is the exact solution of a
 /// problem perturbed at the level of rounding (evaluating \f$\mathcal{R}\f$ in floating point
-/// itself errs by about \f$\varepsilon\f$ times the denominator). Zero when numerator and
-/// denominator both vanish.
+/// itself errs by about \f$\varepsilon\f$ times the denominator). \f$KSK\f$ is evaluated as
+/// \f$(YK)^T(YK)\f$, \f$Y = L^{-1}B^T\f$ with \f$R = LL^T\f$, so that \f$S\f$ is never rounded
+/// (for a nearly uncontrollable mode \f$YK\f$ is far smaller than \f$\|B\|\,\|K\|\f$). Zero when
+/// numerator and denominator both vanish.
 ///
 /// \thesiseq{3.3.3-care}
 ///
