@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace walters::control {
 
@@ -191,24 +192,28 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   const Eigen::MatrixXd q = detail::symmetric_part(q_in);
   // S = Y^T Y, Y = L^{-1} B^T: the residual and A - SK use the factor (O(n^2 m)).
   const Eigen::MatrixXd y = detail::riccati_factor(b, r);
-  const Eigen::MatrixXd s = y.transpose() * y;
-  const Eigen::VectorXd d =
-      options.balance ? symplectic_balance(a, s, q) : Eigen::VectorXd::Ones(n);
-  const Eigen::VectorXd dinv = d.cwiseInverse();
-  const Eigen::MatrixXd ab = dinv.asDiagonal() * a * d.asDiagonal();
-  const Eigen::MatrixXd sb = dinv.asDiagonal() * s * dinv.asDiagonal();
-  const Eigen::MatrixXd qb = d.asDiagonal() * q * d.asDiagonal();
-  // The existence conditions are tested on the balanced data: a diagonal state scaling does
-  // not change stabilisability or detectability, but it makes the relative PBH threshold
-  // meaningful for badly scaled states.
-  detail::require_stabilisable(ref, ab, dinv.asDiagonal() * b, options.pbh.rank,
-                               options.pbh.stability);
-  if (options.require_detectable)
-    detail::require_detectable(ref, ab, qb, options.pbh.rank, options.pbh.stability);
-  const Eigen::MatrixXd h = detail::hamiltonian(ab, sb, qb);
-  const double hnorm = h.norm();
+  Eigen::VectorXd d, dinv;
+  double hnorm = 0.0;
+  OrderedSchur schur;
+  { // The balanced data and H, released once the Schur form is computed.
+    const Eigen::MatrixXd s = y.transpose() * y;
+    d = options.balance ? symplectic_balance(a, s, q) : Eigen::VectorXd::Ones(n);
+    dinv = d.cwiseInverse();
+    const Eigen::MatrixXd ab = dinv.asDiagonal() * a * d.asDiagonal();
+    const Eigen::MatrixXd sb = dinv.asDiagonal() * s * dinv.asDiagonal();
+    const Eigen::MatrixXd qb = d.asDiagonal() * q * d.asDiagonal();
+    // The existence conditions are tested on the balanced data: a diagonal state scaling does
+    // not change stabilisability or detectability, but it makes the relative PBH threshold
+    // meaningful for badly scaled states.
+    detail::require_stabilisable(ref, ab, dinv.asDiagonal() * b, options.pbh.rank,
+                                 options.pbh.stability);
+    if (options.require_detectable)
+      detail::require_detectable(ref, ab, qb, options.pbh.rank, options.pbh.stability);
+    const Eigen::MatrixXd h = detail::hamiltonian(ab, sb, qb);
+    hnorm = h.norm();
+    schur = stable_ordered_schur(h);
+  }
 
-  const OrderedSchur schur = stable_ordered_schur(h);
   CareSolution out;
   out.hamiltonian_axis_distance = hnorm > 0.0 ? schur.min_abs_real / hnorm : 0.0;
   if (!(schur.min_abs_real > options.axis_tolerance * hnorm) || schur.stable != n)
@@ -222,6 +227,9 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
 
   const Eigen::MatrixXd u11 = schur.U.topLeftCorner(n, n);
   const Eigen::MatrixXd u21 = schur.U.bottomLeftCorner(n, n);
+  const Eigen::MatrixXd t11 = schur.T.topLeftCorner(n, n);
+  schur.U.resize(0, 0); // the 2n x 2n factors are not needed further
+  schur.T.resize(0, 0);
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(u11.transpose());
   const double rcond = lu.rcond();
   if (!(rcond > 1e3 * std::numeric_limits<double>::epsilon()))
@@ -254,7 +262,7 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
       return true;
     };
     if (step == 0 &&
-        accept(schur_newton_delta(schur.T.topLeftCorner(n, n), u11, lu, d, res.r)))
+        accept(schur_newton_delta(t11, u11, lu, d, res.r)))
       continue;
     Eigen::MatrixXd delta;
     try {
@@ -265,9 +273,9 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
     if (!accept(delta)) break;
   }
   const double rel = res.relative;
-  out.K = k;
   out.relative_residual = rel;
   out.closed_loop_poles = linalg::eigenvalues(closed_loop(a, y, k));
+  out.K = std::move(k);
   if (!(rel <= options.residual_tolerance))
     throw convergence_error(ref, "CARE residual above tolerance",
                             "relative residual " + detail::fmt(rel) + " > " +
