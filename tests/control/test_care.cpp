@@ -3,9 +3,11 @@
 
 #include "walters/control/care.hpp"
 #include "walters/control/errors.hpp"
+#include "walters/linalg/lapack.hpp"
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 
 BOOST_AUTO_TEST_SUITE(test_care)
@@ -138,6 +140,35 @@ BOOST_AUTO_TEST_CASE(undetectable_but_stabilisable_problem_when_allowed) {
   const auto sol = ctl::solve_care(m1(1.0), m1(1.0), m1(0.0), m1(1.0), opt);
   BOOST_TEST(sol.K(0, 0) == 2.0, tt::tolerance(4 * eps));
   BOOST_TEST(sol.closed_loop_poles(0).real() == -1.0, tt::tolerance(4 * eps));
+}
+
+BOOST_AUTO_TEST_CASE(closed_loop_poles_are_the_eigenvalues_of_the_closed_loop) {
+  // The poles come from the Hamiltonian's Schur form; they must match the eigenvalues of
+  // F = A - B R^-1 B^T K computed directly, to within their sensitivity (eps ||F|| times the
+  // eigenvalue condition number ||w|| ||v|| / |w^* v|), both when Q > 0 (stability certified by
+  // the Lyapunov inequality with K) and when Q = c^T c is singular (certificate inconclusive:
+  // the eigenvalues of A - SK decide).
+  std::mt19937 gen(7);
+  std::normal_distribution<double> nd;
+  const auto rnd = [&](int r, int c) { return MatrixXd::NullaryExpr(r, c, [&] { return nd(gen); }).eval(); };
+  for (int n : {3, 8, 15}) {
+    const MatrixXd a = rnd(n, n), b = rnd(n, 2), c = rnd(1, n);
+    for (const MatrixXd& q : {MatrixXd(MatrixXd::Identity(n, n)), MatrixXd(c.transpose() * c)}) {
+      const auto sol = ctl::solve_care(a, b, q, MatrixXd::Identity(2, 2));
+      const MatrixXd f = a - b * (b.transpose() * sol.K);
+      const auto direct = walters::linalg::eigen_decomposition(f);
+      const Eigen::MatrixXcd w = direct.vectors.inverse(); // rows: left eigenvectors
+      BOOST_TEST_REQUIRE(sol.closed_loop_poles.size() == n);
+      BOOST_TEST(sol.closed_loop_poles.real().maxCoeff() < 0.0);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        Eigen::Index j = 0;
+        (sol.closed_loop_poles(i) - direct.values.array()).abs().minCoeff(&j);
+        const double kappa = w.row(j).norm() * direct.vectors.col(j).norm();
+        BOOST_TEST(std::abs(sol.closed_loop_poles(i) - direct.values(j)) <= 100 * eps * f.norm() * kappa,
+                   "pole " << sol.closed_loop_poles(i) << " vs " << direct.values(j) << ", n " << n);
+      }
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

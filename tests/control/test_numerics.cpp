@@ -38,6 +38,9 @@ BOOST_AUTO_TEST_CASE(ordered_schur_is_a_similarity_with_stable_block_first) {
     const auto all = walters::linalg::eigenvalues(m);
     const int stable = static_cast<int>((all.real().array() < 0.0).count());
     BOOST_TEST(os.stable == stable);
+    // values lists the diagonal's eigenvalues in order: the stable ones first.
+    BOOST_TEST_REQUIRE(os.values.size() == n);
+    for (int i = 0; i < n; ++i) BOOST_TEST((os.values(i).real() < 0.0) == (i < stable));
     if (stable > 0 && stable < n) {
       BOOST_TEST(os.T(stable, stable - 1) == 0.0); // no 2x2 block straddles the split
       // Real parts of the leading block's eigenvalues read off its 1x1 and 2x2 diagonal

@@ -129,6 +129,41 @@ Eigen::MatrixXd closed_loop(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
   return f;
 }
 
+// Whether A - SK (given as f = fl(A - Y^T (Y K))) is certified Hurwitz by Lyapunov's theorem with
+// the candidate itself: K > 0 and M = -(F^T K + K F) > 0 imply Re lambda(F) < 0 (for F v = lambda v,
+// 2 Re(lambda) v^* K v = -v^* M v). Both are tested by Cholesky factorisations of K - tau_K I and
+// M - tau_M I, the shifts bounding the rounding errors of forming f and M (gamma_j = j eps / (1 -
+// j eps), |fl(X Y) - X Y| <= gamma_j |X| |Y|) and the backward error of the factorisation
+// (|dM| <= gamma_{n+1} |L| |L^T|, so ||dM||_2 <= n gamma_{n+1} ||M + dM||_2). False (no verdict)
+// when a factorisation fails, e.g. K only semidefinite or the error bounds too large; the caller
+// then falls back to the eigenvalues of A - SK. Costs one n x n product and two Cholesky
+// factorisations instead of an eigenvalue computation.
+bool lyapunov_certifies_hurwitz(const Eigen::MatrixXd& f, const Eigen::MatrixXd& a,
+                                const Eigen::MatrixXd& y, const Eigen::MatrixXd& k) {
+  const Eigen::Index n = k.rows(), m = y.rows();
+  constexpr double u = std::numeric_limits<double>::epsilon();
+  const auto gamma = [](double j) { return j * u / (1.0 - j * u); };
+  const double nd = static_cast<double>(n);
+  const double kn = k.norm();
+  // ||fl(A - Y^T (Y K)) - (A - Y^T Y K)||_F.
+  const double ef = gamma(static_cast<double>(m) + 2.0) * (a.norm() + y.squaredNorm() * kn);
+  Eigen::MatrixXd fk(n, n);
+  fk.noalias() = f.transpose() * k;
+  const Eigen::MatrixXd mm = -(fk + fk.transpose());
+  // ||fl(M) - M_exact||_F: the product, the sum, and the error of f.
+  const double em = 2.0 * gamma(nd + 1.0) * f.norm() * kn + 2.0 * ef * kn + u * mm.norm();
+  const auto positive_definite = [&](const Eigen::MatrixXd& x, double err) {
+    // x_exact > 0 when x - tau I is factorised, tau = 2 (err + n gamma_{n+1} ||x||_F).
+    const double tau = 2.0 * (err + nd * gamma(nd + 1.0) * x.norm());
+    if (!std::isfinite(tau)) return false;
+    Eigen::MatrixXd shifted = x;
+    shifted.diagonal().array() -= tau;
+    const Eigen::LLT<Eigen::MatrixXd> llt(shifted);
+    return llt.info() == Eigen::Success && (llt.matrixLLT().diagonal().array() > 0.0).all();
+  };
+  return positive_definite(k, 0.0) && positive_definite(mm, em);
+}
+
 // Newton correction from the Hamiltonian's ordered Schur form instead of a new Schur
 // decomposition of A - SK. With H~ [U11; U21] = [U11; U21] T11 (balanced H~, T11 the stable
 // quasi-triangular block) and K = D^-1 U21 U11^-1 D^-1, A - SK = V T11 V^-1, V = D U11, up to
@@ -274,17 +309,24 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   }
   const double rel = res.relative;
   out.relative_residual = rel;
-  out.closed_loop_poles = linalg::eigenvalues(closed_loop(a, y, k));
-  out.K = std::move(k);
   if (!(rel <= options.residual_tolerance))
     throw convergence_error(ref, "CARE residual above tolerance",
                             "relative residual " + detail::fmt(rel) + " > " +
                                 detail::fmt(options.residual_tolerance) + " after " +
                                 std::to_string(out.newton_steps) + " Newton step(s)");
-  if (!hurwitz(out.closed_loop_poles))
-    throw convergence_error(ref, "solution not stabilising",
-                            "max Re lambda(A - B R^-1 B^T K) = " +
-                                detail::fmt(out.closed_loop_poles.real().maxCoeff()) + " >= 0");
+  // The closed-loop poles are the stable eigenvalues of H (the leading block T11 of its ordered
+  // Schur form; the balancing is a similarity). The returned K is verified stabilising: by the
+  // Lyapunov certificate, else by the eigenvalues of A - SK itself.
+  out.closed_loop_poles = schur.values.head(n);
+  const Eigen::MatrixXd f = closed_loop(a, y, k);
+  if (!lyapunov_certifies_hurwitz(f, a, y, k)) {
+    const Eigen::VectorXcd poles = linalg::eigenvalues(f);
+    if (!hurwitz(poles))
+      throw convergence_error(ref, "solution not stabilising",
+                              "max Re lambda(A - B R^-1 B^T K) = " +
+                                  detail::fmt(poles.real().maxCoeff()) + " >= 0");
+  }
+  out.K = std::move(k);
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace walters::control {
 
@@ -33,9 +34,10 @@ OrderedSchur stable_ordered_schur(const Eigen::MatrixXd& m) {
   out.U = std::move(schur.U);
   out.T = std::move(schur.T);
   out.stable = schur.selected;
+  out.values = std::move(schur.values);
   out.min_abs_real = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < schur.values.size(); ++i)
-    out.min_abs_real = std::min(out.min_abs_real, std::abs(schur.values(i).real()));
+  for (Eigen::Index i = 0; i < out.values.size(); ++i)
+    out.min_abs_real = std::min(out.min_abs_real, std::abs(out.values(i).real()));
   if (at_axis) out.min_abs_real = 0.0;
   detail::require_finite_result(ref, "Schur factor U", out.U);
   detail::require_finite_result(ref, "Schur form T", out.T);

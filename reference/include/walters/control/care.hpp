@@ -50,7 +50,11 @@ struct CareSolution {
   double schur_relative_residual = 0.0; ///< Relative residual before the Newton refinement.
   int newton_steps = 0;                 ///< Newton corrections accepted.
   double hamiltonian_axis_distance = 0.0; ///< \f$\min|\operatorname{Re}\lambda(H)|/\|H\|_F\f$.
-  Eigen::VectorXcd closed_loop_poles;   ///< Eigenvalues of \f$A - BR^{-1}B^TK\f$.
+  /// Eigenvalues of \f$A - BR^{-1}B^TK\f$, taken from the ordered Schur form: the stable
+  /// eigenvalues of \f$H\f$ (the leading block \f$T_{11}\f$), which are the closed-loop poles of
+  /// the stabilising solution; they agree with the eigenvalues of the computed \f$A - SK\f$ to
+  /// within the sensitivity of the latter.
+  Eigen::VectorXcd closed_loop_poles;
 };
 
 /// Residual \f$\mathcal{R}(K) = KA + A^TK + Q - KBR^{-1}B^TK\f$ of the CARE.
@@ -107,7 +111,10 @@ struct CareSolution {
 ///         \f$(D^{-1}AD, DQD)\f$, when required),
 ///         imaginary_axis_error (Hamiltonian eigenvalues on the axis), convergence_error (the
 ///         stable subspace is not a graph, the residual stays above the tolerance, or
-///         \f$A - BR^{-1}B^TK\f$ is not Hurwitz); walters::domain_error for bad `options`
+///         \f$A - BR^{-1}B^TK\f$ is not Hurwitz: verified for the returned \f$K\f$ by Lyapunov's
+///         inequality \f$K \succ 0\f$, \f$(A-SK)^TK + K(A-SK) \prec 0\f$ (two Cholesky
+///         factorisations with margins for rounding), or when that gives no verdict by the
+///         eigenvalues of \f$A - SK\f$); walters::domain_error for bad `options`
 ///         (residual_tolerance, axis_tolerance or a PBH tolerance not finite and >= 0,
 ///         max_newton_steps < 0). It never returns a result that failed.
 /// \see A. J. Laub, IEEE Trans. Automat. Control 24 (1979) 913–921; D. L. Kleinman, IEEE

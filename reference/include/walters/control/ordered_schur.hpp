@@ -18,6 +18,7 @@ struct OrderedSchur {
   Eigen::MatrixXd T;              ///< Quasi-upper-triangular \f$T\f$ (1×1 and 2×2 blocks).
   Eigen::Index stable = 0;        ///< Number of eigenvalues with \f$\operatorname{Re}\lambda<0\f$;
                                   ///< they occupy the leading `stable` rows/columns of \f$T\f$.
+  Eigen::VectorXcd values;        ///< Eigenvalues in the order of \f$T\f$'s diagonal (stable first).
   double min_abs_real = 0.0;      ///< \f$\min_i |\operatorname{Re}\lambda_i|\f$ (distance to the axis).
   double max_swap_residual = 0.0; ///< Kept for compatibility; always 0: LAPACK's `dtrexc` checks
                                   ///< each swap itself and refuses an inaccurate one (an exception).
