@@ -11,31 +11,38 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace walters::control {
 
 namespace detail {
 
-Eigen::MatrixXd riccati_s(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r) {
+Eigen::MatrixXd riccati_factor(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r) {
   const Eigen::LLT<Eigen::MatrixXd> llt(symmetric_part(r));
-  const Eigen::MatrixXd y = llt.matrixL().solve(b.transpose()); // L^{-1} B^T
+  return llt.matrixL().solve(b.transpose()); // L^{-1} B^T
+}
+
+Eigen::MatrixXd riccati_s(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r) {
+  const Eigen::MatrixXd y = riccati_factor(b, r);
   return y.transpose() * y;
 }
 
-Eigen::MatrixXd residual_s(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
-                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& k) {
+CareResidual residual_y(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
+                        const Eigen::MatrixXd& q, const Eigen::MatrixXd& k) {
+  CareResidual out;
   const Eigen::MatrixXd ka = k * a;
-  return ka + ka.transpose() + q - k * s * k;
-}
-
-double relative_residual_s(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
-                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& k) {
-  const Eigen::MatrixXd ka = k * a;
+  const Eigen::MatrixXd yk = y * k;
+  out.r = ka + ka.transpose() + q;
+  out.r.noalias() -= yk.transpose() * yk;
   const double kn = k.norm();
-  const double num = (ka + ka.transpose() + q - k * s * k).norm();
-  const double den = q.norm() + 2.0 * a.norm() * kn + s.norm() * kn * kn;
-  if (den == 0.0) return num == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
-  return num / den;
+  const double num = out.r.norm();
+  // ||S||_F = ||Y^T Y||_F = ||Y Y^T||_F (m x m).
+  const double den = q.norm() + 2.0 * a.norm() * kn + (y * y.transpose()).norm() * kn * kn;
+  if (den == 0.0)
+    out.relative = num == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  else
+    out.relative = num / den;
+  return out;
 }
 
 Eigen::MatrixXd hamiltonian(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
@@ -114,6 +121,76 @@ Eigen::VectorXd symplectic_balance(const Eigen::MatrixXd& a, const Eigen::Matrix
 
 bool hurwitz(const Eigen::VectorXcd& poles) { return (poles.real().array() < 0.0).all(); }
 
+// A - S K with S = Y^T Y.
+Eigen::MatrixXd closed_loop(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
+                            const Eigen::MatrixXd& k) {
+  Eigen::MatrixXd f = a;
+  f.noalias() -= y.transpose() * (y * k);
+  return f;
+}
+
+// Whether A - SK (given as f = fl(A - Y^T (Y K))) is certified Hurwitz by Lyapunov's theorem with
+// the candidate itself: K > 0 and M = -(F^T K + K F) > 0 imply Re lambda(F) < 0 (for F v = lambda v,
+// 2 Re(lambda) v^* K v = -v^* M v). Both are tested by Cholesky factorisations of K - tau_K I and
+// M - tau_M I, the shifts bounding the rounding errors of forming f and M (gamma_j = j eps / (1 -
+// j eps), |fl(X Y) - X Y| <= gamma_j |X| |Y|) and the backward error of the factorisation
+// (|dM| <= gamma_{n+1} |L| |L^T|, so ||dM||_2 <= n gamma_{n+1} ||M + dM||_2). False (no verdict)
+// when a factorisation fails, e.g. K only semidefinite or the error bounds too large; the caller
+// then falls back to the eigenvalues of A - SK. Costs one n x n product and two Cholesky
+// factorisations instead of an eigenvalue computation.
+bool lyapunov_certifies_hurwitz(const Eigen::MatrixXd& f, const Eigen::MatrixXd& a,
+                                const Eigen::MatrixXd& y, const Eigen::MatrixXd& k) {
+  const Eigen::Index n = k.rows(), m = y.rows();
+  constexpr double u = std::numeric_limits<double>::epsilon();
+  const auto gamma = [](double j) { return j * u / (1.0 - j * u); };
+  const double nd = static_cast<double>(n);
+  const double kn = k.norm();
+  // ||fl(A - Y^T (Y K)) - (A - Y^T Y K)||_F.
+  const double ef = gamma(static_cast<double>(m) + 2.0) * (a.norm() + y.squaredNorm() * kn);
+  Eigen::MatrixXd fk(n, n);
+  fk.noalias() = f.transpose() * k;
+  const Eigen::MatrixXd mm = -(fk + fk.transpose());
+  // ||fl(M) - M_exact||_F: the product, the sum, and the error of f.
+  const double em = 2.0 * gamma(nd + 1.0) * f.norm() * kn + 2.0 * ef * kn + u * mm.norm();
+  const auto positive_definite = [&](const Eigen::MatrixXd& x, double err) {
+    // x_exact > 0 when x - tau I is factorised, tau = 2 (err + n gamma_{n+1} ||x||_F).
+    const double tau = 2.0 * (err + nd * gamma(nd + 1.0) * x.norm());
+    if (!std::isfinite(tau)) return false;
+    Eigen::MatrixXd shifted = x;
+    shifted.diagonal().array() -= tau;
+    const Eigen::LLT<Eigen::MatrixXd> llt(shifted);
+    return llt.info() == Eigen::Success && (llt.matrixLLT().diagonal().array() > 0.0).all();
+  };
+  return positive_definite(k, 0.0) && positive_definite(mm, em);
+}
+
+// Newton correction from the Hamiltonian's ordered Schur form instead of a new Schur
+// decomposition of A - SK. With H~ [U11; U21] = [U11; U21] T11 (balanced H~, T11 the stable
+// quasi-triangular block) and K = D^-1 U21 U11^-1 D^-1, A - SK = V T11 V^-1, V = D U11, up to
+// the rounding of the Schur form (amplified by the condition of U11). The Newton equation
+// (A - SK)^T Delta + Delta (A - SK) = -R(K) becomes T11^T Y + Y T11 = -V^T R(K) V with
+// Delta = V^-T Y V^-1: one quasi-triangular Sylvester solve (dtrsyl) and four O(n^3) products.
+// Empty when dtrsyl perturbs or scales (the caller then takes the exact step).
+Eigen::MatrixXd schur_newton_delta(const Eigen::MatrixXd& t11, const Eigen::MatrixXd& u11,
+                                   const Eigen::PartialPivLU<Eigen::MatrixXd>& lu_u11t,
+                                   const Eigen::VectorXd& d, const Eigen::MatrixXd& r) {
+  const Eigen::MatrixXd rb = d.asDiagonal() * r * d.asDiagonal();
+  const Eigen::MatrixXd ru = rb * u11;
+  Eigen::MatrixXd c(u11.cols(), u11.cols());
+  c.noalias() = -(u11.transpose() * ru);
+  double scale = 1.0;
+  Eigen::MatrixXd yv;
+  try {
+    yv = linalg::solve_sylvester_quasi_triangular(t11, t11, c, true, false, 1, scale);
+  } catch (const linalg::lapack_error&) {
+    return {};
+  }
+  if (!(scale == 1.0)) return {};
+  const Eigen::MatrixXd w = lu_u11t.solve(yv);                        // U11^-T Y
+  const Eigen::MatrixXd z = lu_u11t.solve(w.transpose()).transpose(); // U11^-T Y U11^-1
+  return d.cwiseInverse().asDiagonal() * z * d.cwiseInverse().asDiagonal();
+}
+
 } // namespace
 
 Eigen::MatrixXd care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -122,8 +199,8 @@ Eigen::MatrixXd care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   detail::check_care_problem(ref, a, b, q, r);
   detail::require_shape(ref, "K", k, a.rows(), a.rows());
   detail::require_finite(ref, "K", k);
-  return detail::require_finite_result(ref, "residual R(K)",
-                                       detail::residual_s(a, detail::riccati_s(b, r), q, k));
+  return detail::require_finite_result(
+      ref, "residual R(K)", detail::residual_y(a, detail::riccati_factor(b, r), q, k).r);
 }
 
 double care_relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -134,7 +211,7 @@ double care_relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   detail::require_finite(ref, "K", k);
   return detail::require_finite_result(
       ref, "relative residual",
-      detail::relative_residual_s(a, detail::riccati_s(b, r), detail::symmetric_part(q), k));
+      detail::residual_y(a, detail::riccati_factor(b, r), detail::symmetric_part(q), k).relative);
 }
 
 CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -148,23 +225,30 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   detail::require_pbh_tolerance(ref, "options.pbh", options.pbh.rank, options.pbh.stability);
   const Eigen::Index n = a.rows();
   const Eigen::MatrixXd q = detail::symmetric_part(q_in);
-  const Eigen::MatrixXd s = detail::riccati_s(b, r);
-  const Eigen::VectorXd d =
-      options.balance ? symplectic_balance(a, s, q) : Eigen::VectorXd::Ones(n);
-  const Eigen::MatrixXd ab = d.cwiseInverse().asDiagonal() * a * d.asDiagonal();
-  const Eigen::MatrixXd sb = d.cwiseInverse().asDiagonal() * s * d.cwiseInverse().asDiagonal();
-  const Eigen::MatrixXd qb = d.asDiagonal() * q * d.asDiagonal();
-  // The existence conditions are tested on the balanced data: a diagonal state scaling does
-  // not change stabilisability or detectability, but it makes the relative PBH threshold
-  // meaningful for badly scaled states.
-  detail::require_stabilisable(ref, ab, d.cwiseInverse().asDiagonal() * b, options.pbh.rank,
-                               options.pbh.stability);
-  if (options.require_detectable)
-    detail::require_detectable(ref, ab, qb, options.pbh.rank, options.pbh.stability);
-  const Eigen::MatrixXd h = detail::hamiltonian(ab, sb, qb);
-  const double hnorm = h.norm();
+  // S = Y^T Y, Y = L^{-1} B^T: the residual and A - SK use the factor (O(n^2 m)).
+  const Eigen::MatrixXd y = detail::riccati_factor(b, r);
+  Eigen::VectorXd d, dinv;
+  double hnorm = 0.0;
+  OrderedSchur schur;
+  { // The balanced data and H, released once the Schur form is computed.
+    const Eigen::MatrixXd s = y.transpose() * y;
+    d = options.balance ? symplectic_balance(a, s, q) : Eigen::VectorXd::Ones(n);
+    dinv = d.cwiseInverse();
+    const Eigen::MatrixXd ab = dinv.asDiagonal() * a * d.asDiagonal();
+    const Eigen::MatrixXd sb = dinv.asDiagonal() * s * dinv.asDiagonal();
+    const Eigen::MatrixXd qb = d.asDiagonal() * q * d.asDiagonal();
+    // The existence conditions are tested on the balanced data: a diagonal state scaling does
+    // not change stabilisability or detectability, but it makes the relative PBH threshold
+    // meaningful for badly scaled states.
+    detail::require_stabilisable(ref, ab, dinv.asDiagonal() * b, options.pbh.rank,
+                                 options.pbh.stability);
+    if (options.require_detectable)
+      detail::require_detectable(ref, ab, qb, options.pbh.rank, options.pbh.stability);
+    const Eigen::MatrixXd h = detail::hamiltonian(ab, sb, qb);
+    hnorm = h.norm();
+    schur = stable_ordered_schur(h);
+  }
 
-  const OrderedSchur schur = stable_ordered_schur(h);
   CareSolution out;
   out.hamiltonian_axis_distance = hnorm > 0.0 ? schur.min_abs_real / hnorm : 0.0;
   if (!(schur.min_abs_real > options.axis_tolerance * hnorm) || schur.stable != n)
@@ -178,6 +262,9 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
 
   const Eigen::MatrixXd u11 = schur.U.topLeftCorner(n, n);
   const Eigen::MatrixXd u21 = schur.U.bottomLeftCorner(n, n);
+  const Eigen::MatrixXd t11 = schur.T.topLeftCorner(n, n);
+  schur.U.resize(0, 0); // the 2n x 2n factors are not needed further
+  schur.T.resize(0, 0);
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(u11.transpose());
   const double rcond = lu.rcond();
   if (!(rcond > 1e3 * std::numeric_limits<double>::epsilon()))
@@ -185,40 +272,61 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                             "U11 has reciprocal condition " + detail::fmt(rcond) +
                                 " (no stabilising solution at working precision)");
   const Eigen::MatrixXd kb = detail::symmetric_part(lu.solve(u21.transpose()).transpose());
-  Eigen::MatrixXd k = detail::symmetric_part(d.cwiseInverse().asDiagonal() * kb *
-                                             d.cwiseInverse().asDiagonal());
+  Eigen::MatrixXd k = detail::symmetric_part(dinv.asDiagonal() * kb * dinv.asDiagonal());
 
-  double rel = detail::relative_residual_s(a, s, q, k);
-  out.schur_relative_residual = rel;
+  detail::CareResidual res = detail::residual_y(a, y, q, k);
+  out.schur_relative_residual = res.relative;
   const double target = 4.0 * std::numeric_limits<double>::epsilon();
   // The first Newton step is always tried (it can improve K's forward accuracy even when the
   // residual is already at rounding level); later steps while the residual keeps falling.
-  for (int step = 0; step < options.max_newton_steps && (step == 0 || rel > target); ++step) {
+  // The first step is taken with the Hamiltonian's Schur form (schur_newton_delta()); if that
+  // is not accepted, or for later steps, the exact Newton step solves the Lyapunov equation
+  // of A - SK by its own Schur form.
+  for (int step = 0; step < options.max_newton_steps && (step == 0 || res.relative > target);
+       ++step) {
+    const auto accept = [&](const Eigen::MatrixXd& delta) {
+      if (delta.size() == 0) return false;
+      Eigen::MatrixXd k_new = detail::symmetric_part(k + delta);
+      detail::CareResidual res_new = detail::residual_y(a, y, q, k_new);
+      if (!(res_new.relative < res.relative) &&
+          !(step == 0 && res_new.relative <= std::max(2.0 * res.relative, target)))
+        return false;
+      k = std::move(k_new);
+      res = std::move(res_new);
+      ++out.newton_steps;
+      return true;
+    };
+    if (step == 0 &&
+        accept(schur_newton_delta(t11, u11, lu, d, res.r)))
+      continue;
     Eigen::MatrixXd delta;
     try {
-      delta = solve_lyapunov(a - s * k, detail::residual_s(a, s, q, k));
+      delta = solve_lyapunov(closed_loop(a, y, k), res.r);
     } catch (const convergence_error&) {
       break;
     }
-    const Eigen::MatrixXd k_new = detail::symmetric_part(k + delta);
-    const double rel_new = detail::relative_residual_s(a, s, q, k_new);
-    if (!(rel_new < rel) && !(step == 0 && rel_new <= std::max(2.0 * rel, target))) break;
-    k = k_new;
-    rel = rel_new;
-    ++out.newton_steps;
+    if (!accept(delta)) break;
   }
-  out.K = k;
+  const double rel = res.relative;
   out.relative_residual = rel;
-  out.closed_loop_poles = linalg::eigenvalues(a - s * k);
   if (!(rel <= options.residual_tolerance))
     throw convergence_error(ref, "CARE residual above tolerance",
                             "relative residual " + detail::fmt(rel) + " > " +
                                 detail::fmt(options.residual_tolerance) + " after " +
                                 std::to_string(out.newton_steps) + " Newton step(s)");
-  if (!hurwitz(out.closed_loop_poles))
-    throw convergence_error(ref, "solution not stabilising",
-                            "max Re lambda(A - B R^-1 B^T K) = " +
-                                detail::fmt(out.closed_loop_poles.real().maxCoeff()) + " >= 0");
+  // The closed-loop poles are the stable eigenvalues of H (the leading block T11 of its ordered
+  // Schur form; the balancing is a similarity). The returned K is verified stabilising: by the
+  // Lyapunov certificate, else by the eigenvalues of A - SK itself.
+  out.closed_loop_poles = schur.values.head(n);
+  const Eigen::MatrixXd f = closed_loop(a, y, k);
+  if (!lyapunov_certifies_hurwitz(f, a, y, k)) {
+    const Eigen::VectorXcd poles = linalg::eigenvalues(f);
+    if (!hurwitz(poles))
+      throw convergence_error(ref, "solution not stabilising",
+                              "max Re lambda(A - B R^-1 B^T K) = " +
+                                  detail::fmt(poles.real().maxCoeff()) + " >= 0");
+  }
+  out.K = std::move(k);
   return out;
 }
 

@@ -10,8 +10,13 @@
 /// (stable_ordered_schur()), and \f$K = U_{21}U_{11}^{-1}\f$ from the stable invariant
 /// subspace \f$\operatorname{span}[U_{11}; U_{21}]\f$. Newton (Kleinman) correction steps
 /// \f$(A-SK)^T\Delta + \Delta(A-SK) = -\mathcal{R}(K)\f$, \f$S = BR^{-1}B^T\f$, then refine
-/// \f$K\f$ while the residual falls. Derivation: \ref derivation_lqr. Tests:
-/// tests/control/test_care.cpp, tests/control/test_care_hard.cpp.
+/// \f$K\f$ while the residual falls. The first step reuses the Schur form:
+/// \f$A - SK = V T_{11} V^{-1}\f$ with \f$V = DU_{11}\f$ (up to the rounding of the Schur
+/// form), so it costs one quasi-triangular Sylvester solve; if it does not reduce the residual,
+/// and for any later step, the Lyapunov equation is solved with its own Schur form.
+/// \f$S\f$ enters the residual in factored form, \f$KSK = (YK)^T(YK)\f$ with
+/// \f$Y = L^{-1}B^T\f$, \f$R = LL^T\f$ (see care_relative_residual()). Derivation:
+/// \ref derivation_lqr. Tests: tests/control/test_care.cpp, tests/control/test_care_hard.cpp.
 
 #include "walters/control/stabilisability.hpp"
 
@@ -45,7 +50,11 @@ struct CareSolution {
   double schur_relative_residual = 0.0; ///< Relative residual before the Newton refinement.
   int newton_steps = 0;                 ///< Newton corrections accepted.
   double hamiltonian_axis_distance = 0.0; ///< \f$\min|\operatorname{Re}\lambda(H)|/\|H\|_F\f$.
-  Eigen::VectorXcd closed_loop_poles;   ///< Eigenvalues of \f$A - BR^{-1}B^TK\f$.
+  /// Eigenvalues of \f$A - BR^{-1}B^TK\f$, taken from the ordered Schur form: the stable
+  /// eigenvalues of \f$H\f$ (the leading block \f$T_{11}\f$), which are the closed-loop poles of
+  /// the stabilising solution; they agree with the eigenvalues of the computed \f$A - SK\f$ to
+  /// within the sensitivity of the latter.
+  Eigen::VectorXcd closed_loop_poles;
 };
 
 /// Residual \f$\mathcal{R}(K) = KA + A^TK + Q - KBR^{-1}B^TK\f$ of the CARE.
@@ -68,8 +77,10 @@ struct CareSolution {
 /// a normwise backward-error measure: the denominator bounds the terms of the equation, so
 /// the quotient is of the order of \f$\varepsilon\f$ when \f$K\f$ is the exact solution of a
 /// problem perturbed at the level of rounding (evaluating \f$\mathcal{R}\f$ in floating point
-/// itself errs by about \f$\varepsilon\f$ times the denominator). Zero when numerator and
-/// denominator both vanish.
+/// itself errs by about \f$\varepsilon\f$ times the denominator). \f$KSK\f$ is evaluated as
+/// \f$(YK)^T(YK)\f$, \f$Y = L^{-1}B^T\f$ with \f$R = LL^T\f$, so that \f$S\f$ is never rounded
+/// (for a nearly uncontrollable mode \f$YK\f$ is far smaller than \f$\|B\|\,\|K\|\f$). Zero when
+/// numerator and denominator both vanish.
 ///
 /// \thesiseq{3.3.3-care}
 ///
@@ -100,7 +111,10 @@ struct CareSolution {
 ///         \f$(D^{-1}AD, DQD)\f$, when required),
 ///         imaginary_axis_error (Hamiltonian eigenvalues on the axis), convergence_error (the
 ///         stable subspace is not a graph, the residual stays above the tolerance, or
-///         \f$A - BR^{-1}B^TK\f$ is not Hurwitz); walters::domain_error for bad `options`
+///         \f$A - BR^{-1}B^TK\f$ is not Hurwitz: verified for the returned \f$K\f$ by Lyapunov's
+///         inequality \f$K \succ 0\f$, \f$(A-SK)^TK + K(A-SK) \prec 0\f$ (two Cholesky
+///         factorisations with margins for rounding), or when that gives no verdict by the
+///         eigenvalues of \f$A - SK\f$); walters::domain_error for bad `options`
 ///         (residual_tolerance, axis_tolerance or a PBH tolerance not finite and >= 0,
 ///         max_newton_steps < 0). It never returns a result that failed.
 /// \see A. J. Laub, IEEE Trans. Automat. Control 24 (1979) 913–921; D. L. Kleinman, IEEE
