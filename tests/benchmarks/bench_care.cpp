@@ -61,6 +61,13 @@ void bm_solve_care(benchmark::State& state) {
     benchmark::DoNotOptimize(sol.K.data());
   }
   state.counters["rel_residual"] = residual;
+  if (const char* dir = std::getenv("WALTERS_BENCH_DUMP")) { // the solution, for an independent residual
+    const auto sol = walters::control::solve_care(p.A, p.B, p.Q, p.R);
+    std::ofstream out(std::string(dir) + "/care_" + std::to_string(state.range(0)) + "_K.txt");
+    out << std::setprecision(17);
+    for (Eigen::Index i = 0; i < sol.K.rows(); ++i)
+      for (Eigen::Index j = 0; j < sol.K.cols(); ++j) out << sol.K(i, j) << (j + 1 < sol.K.cols() ? ' ' : '\n');
+  }
 }
 BENCHMARK(bm_solve_care)->Arg(6)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
 
