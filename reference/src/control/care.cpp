@@ -174,20 +174,25 @@ bool lyapunov_certifies_hurwitz(const Eigen::MatrixXd& f, const Eigen::MatrixXd&
 Eigen::MatrixXd schur_newton_delta(const Eigen::MatrixXd& t11, const Eigen::MatrixXd& u11,
                                    const Eigen::PartialPivLU<Eigen::MatrixXd>& lu_u11t,
                                    const Eigen::VectorXd& d, const Eigen::MatrixXd& r) {
-  const Eigen::MatrixXd rb = d.asDiagonal() * r * d.asDiagonal();
-  const Eigen::MatrixXd ru = rb * u11;
-  Eigen::MatrixXd c(u11.cols(), u11.cols());
-  c.noalias() = -(u11.transpose() * ru);
+  const Eigen::Index n = u11.cols();
+  Eigen::MatrixXd c(n, n);
+  {
+    const Eigen::MatrixXd v = d.asDiagonal() * u11; // V = D U11
+    const Eigen::MatrixXd rv = r * v;
+    c.noalias() = -(v.transpose() * rv);
+  }
   double scale = 1.0;
-  Eigen::MatrixXd yv;
+  Eigen::MatrixXd w;
   try {
-    yv = linalg::solve_sylvester_quasi_triangular(t11, t11, c, true, false, 1, scale);
+    // U11^-T Y, Y the solution of T11^T Y + Y T11 = C.
+    w = lu_u11t.solve(linalg::solve_sylvester_quasi_triangular(t11, t11, c, true, false, 1, scale));
   } catch (const linalg::lapack_error&) {
     return {};
   }
   if (!(scale == 1.0)) return {};
-  const Eigen::MatrixXd w = lu_u11t.solve(yv);                        // U11^-T Y
-  const Eigen::MatrixXd z = lu_u11t.solve(w.transpose()).transpose(); // U11^-T Y U11^-1
+  // U11^-T (U11^-T Y)^T = (U11^-T Y U11^-1)^T; the caller symmetrises Delta.
+  w.transposeInPlace();
+  const Eigen::MatrixXd z = lu_u11t.solve(w);
   return d.cwiseInverse().asDiagonal() * z * d.cwiseInverse().asDiagonal();
 }
 
@@ -228,9 +233,8 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   // S = Y^T Y, Y = L^{-1} B^T: the residual and A - SK use the factor (O(n^2 m)).
   const Eigen::MatrixXd y = detail::riccati_factor(b, r);
   Eigen::VectorXd d, dinv;
-  double hnorm = 0.0;
-  OrderedSchur schur;
-  { // The balanced data and H, released once the Schur form is computed.
+  Eigen::MatrixXd h;
+  { // The balanced data, released once H is formed (smaller peak heap: fewer page faults).
     const Eigen::MatrixXd s = y.transpose() * y;
     d = options.balance ? symplectic_balance(a, s, q) : Eigen::VectorXd::Ones(n);
     dinv = d.cwiseInverse();
@@ -244,10 +248,10 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                  options.pbh.stability);
     if (options.require_detectable)
       detail::require_detectable(ref, ab, qb, options.pbh.rank, options.pbh.stability);
-    const Eigen::MatrixXd h = detail::hamiltonian(ab, sb, qb);
-    hnorm = h.norm();
-    schur = stable_ordered_schur(h);
+    h = detail::hamiltonian(ab, sb, qb);
   }
+  const double hnorm = h.norm();
+  OrderedSchur schur = detail::stable_ordered_schur_in_place(std::move(h));
 
   CareSolution out;
   out.hamiltonian_axis_distance = hnorm > 0.0 ? schur.min_abs_real / hnorm : 0.0;
@@ -260,19 +264,22 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
             " of " + std::to_string(2 * n) + " eigenvalues in the open left half-plane; need " +
             std::to_string(n) + ")");
 
-  const Eigen::MatrixXd u11 = schur.U.topLeftCorner(n, n);
-  const Eigen::MatrixXd u21 = schur.U.bottomLeftCorner(n, n);
-  const Eigen::MatrixXd t11 = schur.T.topLeftCorner(n, n);
-  schur.U.resize(0, 0); // the 2n x 2n factors are not needed further
-  schur.T.resize(0, 0);
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(u11.transpose());
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(schur.U.topLeftCorner(n, n).transpose());
   const double rcond = lu.rcond();
   if (!(rcond > 1e3 * std::numeric_limits<double>::epsilon()))
     throw convergence_error(ref, "stable invariant subspace is not a graph",
                             "U11 has reciprocal condition " + detail::fmt(rcond) +
                                 " (no stabilising solution at working precision)");
-  const Eigen::MatrixXd kb = detail::symmetric_part(lu.solve(u21.transpose()).transpose());
-  Eigen::MatrixXd k = detail::symmetric_part(dinv.asDiagonal() * kb * dinv.asDiagonal());
+  // K = U21 U11^-1, symmetrised: sym(X^T) = sym(X) exactly, so the transpose of the solve
+  // (U11^-T U21^T) is not formed.
+  Eigen::MatrixXd k = detail::symmetric_part(
+      dinv.asDiagonal() *
+      detail::symmetric_part(lu.solve(schur.U.bottomLeftCorner(n, n).transpose())) *
+      dinv.asDiagonal());
+  const Eigen::MatrixXd u11 = schur.U.topLeftCorner(n, n);
+  const Eigen::MatrixXd t11 = schur.T.topLeftCorner(n, n);
+  schur.U.resize(0, 0); // the 2n x 2n factors are not needed further
+  schur.T.resize(0, 0);
 
   detail::CareResidual res = detail::residual_y(a, y, q, k);
   out.schur_relative_residual = res.relative;

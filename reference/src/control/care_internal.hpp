@@ -1,6 +1,8 @@
 #pragma once
 // Helpers shared by the CARE solvers (not installed).
 
+#include "walters/control/ordered_schur.hpp"
+
 #include <Eigen/Dense>
 
 namespace walters::control::detail {
@@ -25,6 +27,11 @@ CareResidual residual_y(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
 /// Hamiltonian [A, -S; -Q, -A^T].
 Eigen::MatrixXd hamiltonian(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
                             const Eigen::MatrixXd& q);
+
+/// stable_ordered_schur() computed in the storage of `m` (moved from: no copy of the 2n x 2n
+/// matrix). On LAPACK's info = n + 2 it reports distance 0 with the Schur form LAPACK returned
+/// rather than recomputing an unordered one (the caller refuses the case either way).
+OrderedSchur stable_ordered_schur_in_place(Eigen::MatrixXd&& m);
 
 /// Stabilisability of (A, B) and (optionally) detectability of (A, Q); throws the toolkit's
 /// error naming the failing mode.

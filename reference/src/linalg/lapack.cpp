@@ -1,4 +1,5 @@
 #include "walters/linalg/lapack.hpp"
+#include "lapack_internal.hpp"
 
 #include "walters/error.hpp"
 
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace walters::linalg {
@@ -185,10 +187,14 @@ Eigen::Index rank(const Eigen::MatrixXd& a, double tol) {
   return (s.array() > t * s(0)).count();
 }
 
-RealSchur ordered_real_schur(const Eigen::MatrixXd& m, SchurSelect select) {
-  require_square("linalg::ordered_real_schur", "M", m);
-  const lapack_int n = as_int(m.rows());
-  RealSchur out{Eigen::MatrixXd(n, n), m, Eigen::VectorXcd(n), 0};
+namespace {
+
+// dgees on t (overwritten by T). With allow_perturbed, info = n + 2 sets `perturbed` instead of
+// throwing.
+RealSchur real_schur(Eigen::MatrixXd&& t, SchurSelect select, bool allow_perturbed,
+                     bool& perturbed) {
+  const lapack_int n = as_int(t.rows());
+  RealSchur out{Eigen::MatrixXd(n, n), std::move(t), Eigen::VectorXcd(n), 0};
   Eigen::VectorXd wr(n), wi(n);
   lapack_int sdim = 0;
   LAPACK_D_SELECT2 fn = select == SchurSelect::open_left     ? select_open_left
@@ -197,19 +203,41 @@ RealSchur ordered_real_schur(const Eigen::MatrixXd& m, SchurSelect select) {
   const lapack_int info =
       LAPACKE_dgees(LAPACK_COL_MAJOR, 'V', fn ? 'S' : 'N', fn, n, out.T.data(), n, &sdim,
                     wr.data(), wi.data(), out.U.data(), n);
+  perturbed = false;
   if (info == n + 1)
     throw lapack_error("dgees", static_cast<int>(info),
                        "eigenvalues could not be reordered: a swap was too ill-conditioned");
-  if (info == n + 2)
-    throw lapack_error("dgees", static_cast<int>(info),
-                       "after reordering, rounding changed which eigenvalues satisfy the selection");
-  check_info("dgees", info, "QR iteration failed to converge");
+  if (info == n + 2) {
+    if (!allow_perturbed)
+      throw lapack_error("dgees", static_cast<int>(info),
+                         "after reordering, rounding changed which eigenvalues satisfy the selection");
+    perturbed = true;
+  } else {
+    check_info("dgees", info, "QR iteration failed to converge");
+  }
   for (lapack_int i = 0; i < n; ++i) out.values(i) = {wr(i), wi(i)};
   out.selected = sdim;
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::Index i = j + 2; i < n; ++i) out.T(i, j) = 0.0;
   return out;
 }
+
+} // namespace
+
+RealSchur ordered_real_schur(const Eigen::MatrixXd& m, SchurSelect select) {
+  require_square("linalg::ordered_real_schur", "M", m);
+  bool perturbed = false;
+  return real_schur(Eigen::MatrixXd(m), select, false, perturbed);
+}
+
+namespace detail {
+
+RealSchur ordered_real_schur_in_place(Eigen::MatrixXd&& m, SchurSelect select, bool& perturbed) {
+  require_square("linalg::ordered_real_schur", "M", m);
+  return real_schur(std::move(m), select, true, perturbed);
+}
+
+} // namespace detail
 
 Eigen::MatrixXd solve_sylvester_quasi_triangular(const Eigen::MatrixXd& ta,
                                                  const Eigen::MatrixXd& tb,
