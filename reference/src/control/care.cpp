@@ -31,9 +31,9 @@ CareResidual residual_y(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& k) {
   CareResidual out;
   const Eigen::MatrixXd ka = k * a;
-  const Eigen::MatrixXd yk = y * k;
+  out.yk = y * k;
   out.r = ka + ka.transpose() + q;
-  out.r.noalias() -= yk.transpose() * yk;
+  out.r.noalias() -= out.yk.transpose() * out.yk;
   const double kn = k.norm();
   const double num = out.r.norm();
   // ||S||_F = ||Y^T Y||_F = ||Y Y^T||_F (m x m).
@@ -129,29 +129,32 @@ Eigen::MatrixXd closed_loop(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
   return f;
 }
 
-// Whether A - SK (given as f = fl(A - Y^T (Y K))) is certified Hurwitz by Lyapunov's theorem with
-// the candidate itself: K > 0 and M = -(F^T K + K F) > 0 imply Re lambda(F) < 0 (for F v = lambda v,
-// 2 Re(lambda) v^* K v = -v^* M v). Both are tested by Cholesky factorisations of K - tau_K I and
-// M - tau_M I, the shifts bounding the rounding errors of forming f and M (gamma_j = j eps / (1 -
-// j eps), |fl(X Y) - X Y| <= gamma_j |X| |Y|) and the backward error of the factorisation
-// (|dM| <= gamma_{n+1} |L| |L^T|, so ||dM||_2 <= n gamma_{n+1} ||M + dM||_2). False (no verdict)
-// when a factorisation fails, e.g. K only semidefinite or the error bounds too large; the caller
-// then falls back to the eigenvalues of A - SK. Costs one n x n product and two Cholesky
-// factorisations instead of an eigenvalue computation.
-bool lyapunov_certifies_hurwitz(const Eigen::MatrixXd& f, const Eigen::MatrixXd& a,
-                                const Eigen::MatrixXd& y, const Eigen::MatrixXd& k) {
+// Whether A - SK is certified Hurwitz by Lyapunov's theorem with the candidate itself: K > 0 and
+// M = -(F^T K + K F) > 0, F = A - SK, imply Re lambda(F) < 0 (for F v = lambda v,
+// 2 Re(lambda) v^* K v = -v^* M v). M needs no further product: M = Q + KSK - R(K) exactly, from
+// the residual evaluation `res` of this K. Both are tested by Cholesky factorisations of
+// K - tau_K I and M - tau_M I, the shifts bounding the rounding errors of forming R(K) and M
+// (gamma_j = j eps / (1 - j eps), |fl(X Y) - X Y| <= gamma_j |X| |Y| for inner dimension j, plus
+// one eps per sum) and the backward error of the factorisation (|dM| <= gamma_{n+1} |L| |L^T|,
+// so ||dM||_2 <= n gamma_{n+1} ||M + dM||_2). False (no verdict) when a factorisation fails,
+// e.g. K only semidefinite, Q + KSK singular (a low-rank Q), or the error bounds too large; the
+// caller then falls back to the eigenvalues of A - SK. Costs two Cholesky factorisations
+// instead of an eigenvalue computation.
+bool lyapunov_certifies_hurwitz(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
+                                const Eigen::MatrixXd& q, const Eigen::MatrixXd& k,
+                                const detail::CareResidual& res) {
   const Eigen::Index n = k.rows(), m = y.rows();
   constexpr double u = std::numeric_limits<double>::epsilon();
   const auto gamma = [](double j) { return j * u / (1.0 - j * u); };
-  const double nd = static_cast<double>(n);
-  const double kn = k.norm();
-  // ||fl(A - Y^T (Y K)) - (A - Y^T Y K)||_F.
-  const double ef = gamma(static_cast<double>(m) + 2.0) * (a.norm() + y.squaredNorm() * kn);
-  Eigen::MatrixXd fk(n, n);
-  fk.noalias() = f.transpose() * k;
-  const Eigen::MatrixXd mm = -(fk + fk.transpose());
-  // ||fl(M) - M_exact||_F: the product, the sum, and the error of f.
-  const double em = 2.0 * gamma(nd + 1.0) * f.norm() * kn + 2.0 * ef * kn + u * mm.norm();
+  const double nd = static_cast<double>(n), md = static_cast<double>(m);
+  const double kn = k.norm(), an = a.norm(), gn = res.yk.norm(), yf = y.norm();
+  Eigen::MatrixXd mm = q - res.r;
+  mm.noalias() += res.yk.transpose() * res.yk;
+  // ||fl(M) - M_exact||_F: twice the error of fl(R) (K A, the two Gram products of Y K, the
+  // rounding of Y K itself, the sums), and the sums forming M.
+  const double er = 2.0 * gamma(nd + 3.0) * kn * an + gamma(md + 3.0) * gn * gn +
+                    2.0 * gamma(nd + 3.0) * gn * yf * kn + 4.0 * u * q.norm();
+  const double em = 2.0 * er + 2.0 * u * mm.norm();
   const auto positive_definite = [&](const Eigen::MatrixXd& x, double err) {
     // x_exact > 0 when x - tau I is factorised, tau = 2 (err + n gamma_{n+1} ||x||_F).
     const double tau = 2.0 * (err + nd * gamma(nd + 1.0) * x.norm());
@@ -325,9 +328,8 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   // Schur form; the balancing is a similarity). The returned K is verified stabilising: by the
   // Lyapunov certificate, else by the eigenvalues of A - SK itself.
   out.closed_loop_poles = schur.values.head(n);
-  const Eigen::MatrixXd f = closed_loop(a, y, k);
-  if (!lyapunov_certifies_hurwitz(f, a, y, k)) {
-    const Eigen::VectorXcd poles = linalg::eigenvalues(f);
+  if (!lyapunov_certifies_hurwitz(a, y, q, k, res)) {
+    const Eigen::VectorXcd poles = linalg::eigenvalues(closed_loop(a, y, k));
     if (!hurwitz(poles))
       throw convergence_error(ref, "solution not stabilising",
                               "max Re lambda(A - B R^-1 B^T K) = " +

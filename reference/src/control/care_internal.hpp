@@ -16,6 +16,7 @@ Eigen::MatrixXd riccati_s(const Eigen::MatrixXd& b, const Eigen::MatrixXd& r);
 /// The CARE residual of a candidate K and its relative size.
 struct CareResidual {
   Eigen::MatrixXd r;     ///< R(K) = K A + A^T K + Q - K S K.
+  Eigen::MatrixXd yk;    ///< Y K (m x n), K S K = (Y K)^T (Y K).
   double relative = 0.0; ///< ||R||_F / (||Q||_F + 2 ||A||_F ||K||_F + ||S||_F ||K||_F^2).
 };
 
