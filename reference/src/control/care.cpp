@@ -156,9 +156,10 @@ bool lyapunov_certifies_hurwitz(const Eigen::MatrixXd& a, const Eigen::MatrixXd&
                     2.0 * gamma(nd + 3.0) * gn * yf * kn + 4.0 * u * q.norm();
   const double em = 2.0 * er + 2.0 * u * mm.norm();
   const auto positive_definite = [&](const Eigen::MatrixXd& x, double err) {
-    // x_exact > 0 when x - tau I is factorised, tau = 2 (err + n gamma_{n+1} ||x||_F).
+    // x_exact > 0 when x - tau I is factorised, tau = 2 (err + n gamma_{n+1} ||x||_F). A shift
+    // at or above the smallest diagonal entry cannot succeed: no factorisation then.
     const double tau = 2.0 * (err + nd * gamma(nd + 1.0) * x.norm());
-    if (!std::isfinite(tau)) return false;
+    if (!std::isfinite(tau) || !(tau < x.diagonal().minCoeff())) return false;
     Eigen::MatrixXd shifted = x;
     shifted.diagonal().array() -= tau;
     const Eigen::LLT<Eigen::MatrixXd> llt(shifted);
