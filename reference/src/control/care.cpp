@@ -31,9 +31,9 @@ CareResidual residual_y(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& k) {
   CareResidual out;
   const Eigen::MatrixXd ka = k * a;
-  const Eigen::MatrixXd yk = y * k;
+  out.yk = y * k;
   out.r = ka + ka.transpose() + q;
-  out.r.noalias() -= yk.transpose() * yk;
+  out.r.noalias() -= out.yk.transpose() * out.yk;
   const double kn = k.norm();
   const double num = out.r.norm();
   // ||S||_F = ||Y^T Y||_F = ||Y Y^T||_F (m x m).
@@ -129,33 +129,37 @@ Eigen::MatrixXd closed_loop(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
   return f;
 }
 
-// Whether A - SK (given as f = fl(A - Y^T (Y K))) is certified Hurwitz by Lyapunov's theorem with
-// the candidate itself: K > 0 and M = -(F^T K + K F) > 0 imply Re lambda(F) < 0 (for F v = lambda v,
-// 2 Re(lambda) v^* K v = -v^* M v). Both are tested by Cholesky factorisations of K - tau_K I and
-// M - tau_M I, the shifts bounding the rounding errors of forming f and M (gamma_j = j eps / (1 -
-// j eps), |fl(X Y) - X Y| <= gamma_j |X| |Y|) and the backward error of the factorisation
-// (|dM| <= gamma_{n+1} |L| |L^T|, so ||dM||_2 <= n gamma_{n+1} ||M + dM||_2). False (no verdict)
-// when a factorisation fails, e.g. K only semidefinite or the error bounds too large; the caller
-// then falls back to the eigenvalues of A - SK. Costs one n x n product and two Cholesky
-// factorisations instead of an eigenvalue computation.
-bool lyapunov_certifies_hurwitz(const Eigen::MatrixXd& f, const Eigen::MatrixXd& a,
-                                const Eigen::MatrixXd& y, const Eigen::MatrixXd& k) {
+// Whether A - SK is certified Hurwitz by Lyapunov's theorem with the candidate itself: K > 0 and
+// M = -(F^T K + K F) > 0, F = A - SK, imply Re lambda(F) < 0 (for F v = lambda v,
+// 2 Re(lambda) v^* K v = -v^* M v). M needs no further product: M = Q + KSK - R(K) exactly, from
+// the residual evaluation `res` of this K. Both are tested by Cholesky factorisations of
+// K - tau_K I and M - tau_M I, the shifts bounding the rounding errors of forming R(K) and M
+// (gamma_j = j eps / (1 - j eps), |fl(X Y) - X Y| <= gamma_j |X| |Y| for inner dimension j, plus
+// one eps per sum) and the backward error of the factorisation (|dM| <= gamma_{n+1} |L| |L^T|,
+// so ||dM||_2 <= n gamma_{n+1} ||M + dM||_2). False (no verdict) when a factorisation fails,
+// e.g. K only semidefinite, Q + KSK singular (a low-rank Q), or the error bounds too large; the
+// caller then falls back to the eigenvalues of A - SK. Costs two Cholesky factorisations
+// instead of an eigenvalue computation.
+bool lyapunov_certifies_hurwitz(const Eigen::MatrixXd& a, const Eigen::MatrixXd& y,
+                                const Eigen::MatrixXd& q, const Eigen::MatrixXd& k,
+                                const detail::CareResidual& res) {
   const Eigen::Index n = k.rows(), m = y.rows();
   constexpr double u = std::numeric_limits<double>::epsilon();
   const auto gamma = [](double j) { return j * u / (1.0 - j * u); };
-  const double nd = static_cast<double>(n);
-  const double kn = k.norm();
-  // ||fl(A - Y^T (Y K)) - (A - Y^T Y K)||_F.
-  const double ef = gamma(static_cast<double>(m) + 2.0) * (a.norm() + y.squaredNorm() * kn);
-  Eigen::MatrixXd fk(n, n);
-  fk.noalias() = f.transpose() * k;
-  const Eigen::MatrixXd mm = -(fk + fk.transpose());
-  // ||fl(M) - M_exact||_F: the product, the sum, and the error of f.
-  const double em = 2.0 * gamma(nd + 1.0) * f.norm() * kn + 2.0 * ef * kn + u * mm.norm();
+  const double nd = static_cast<double>(n), md = static_cast<double>(m);
+  const double kn = k.norm(), an = a.norm(), gn = res.yk.norm(), yf = y.norm();
+  Eigen::MatrixXd mm = q - res.r;
+  mm.noalias() += res.yk.transpose() * res.yk;
+  // ||fl(M) - M_exact||_F: twice the error of fl(R) (K A, the two Gram products of Y K, the
+  // rounding of Y K itself, the sums), and the sums forming M.
+  const double er = 2.0 * gamma(nd + 3.0) * kn * an + gamma(md + 3.0) * gn * gn +
+                    2.0 * gamma(nd + 3.0) * gn * yf * kn + 4.0 * u * q.norm();
+  const double em = 2.0 * er + 2.0 * u * mm.norm();
   const auto positive_definite = [&](const Eigen::MatrixXd& x, double err) {
-    // x_exact > 0 when x - tau I is factorised, tau = 2 (err + n gamma_{n+1} ||x||_F).
+    // x_exact > 0 when x - tau I is factorised, tau = 2 (err + n gamma_{n+1} ||x||_F). A shift
+    // at or above the smallest diagonal entry cannot succeed: no factorisation then.
     const double tau = 2.0 * (err + nd * gamma(nd + 1.0) * x.norm());
-    if (!std::isfinite(tau)) return false;
+    if (!std::isfinite(tau) || !(tau < x.diagonal().minCoeff())) return false;
     Eigen::MatrixXd shifted = x;
     shifted.diagonal().array() -= tau;
     const Eigen::LLT<Eigen::MatrixXd> llt(shifted);
@@ -174,20 +178,25 @@ bool lyapunov_certifies_hurwitz(const Eigen::MatrixXd& f, const Eigen::MatrixXd&
 Eigen::MatrixXd schur_newton_delta(const Eigen::MatrixXd& t11, const Eigen::MatrixXd& u11,
                                    const Eigen::PartialPivLU<Eigen::MatrixXd>& lu_u11t,
                                    const Eigen::VectorXd& d, const Eigen::MatrixXd& r) {
-  const Eigen::MatrixXd rb = d.asDiagonal() * r * d.asDiagonal();
-  const Eigen::MatrixXd ru = rb * u11;
-  Eigen::MatrixXd c(u11.cols(), u11.cols());
-  c.noalias() = -(u11.transpose() * ru);
+  const Eigen::Index n = u11.cols();
+  Eigen::MatrixXd c(n, n);
+  {
+    const Eigen::MatrixXd v = d.asDiagonal() * u11; // V = D U11
+    const Eigen::MatrixXd rv = r * v;
+    c.noalias() = -(v.transpose() * rv);
+  }
   double scale = 1.0;
-  Eigen::MatrixXd yv;
+  Eigen::MatrixXd w;
   try {
-    yv = linalg::solve_sylvester_quasi_triangular(t11, t11, c, true, false, 1, scale);
+    // U11^-T Y, Y the solution of T11^T Y + Y T11 = C.
+    w = lu_u11t.solve(linalg::solve_sylvester_quasi_triangular(t11, t11, c, true, false, 1, scale));
   } catch (const linalg::lapack_error&) {
     return {};
   }
   if (!(scale == 1.0)) return {};
-  const Eigen::MatrixXd w = lu_u11t.solve(yv);                        // U11^-T Y
-  const Eigen::MatrixXd z = lu_u11t.solve(w.transpose()).transpose(); // U11^-T Y U11^-1
+  // U11^-T (U11^-T Y)^T = (U11^-T Y U11^-1)^T; the caller symmetrises Delta.
+  w.transposeInPlace();
+  const Eigen::MatrixXd z = lu_u11t.solve(w);
   return d.cwiseInverse().asDiagonal() * z * d.cwiseInverse().asDiagonal();
 }
 
@@ -228,9 +237,8 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   // S = Y^T Y, Y = L^{-1} B^T: the residual and A - SK use the factor (O(n^2 m)).
   const Eigen::MatrixXd y = detail::riccati_factor(b, r);
   Eigen::VectorXd d, dinv;
-  double hnorm = 0.0;
-  OrderedSchur schur;
-  { // The balanced data and H, released once the Schur form is computed.
+  Eigen::MatrixXd h;
+  { // The balanced data, released once H is formed (smaller peak heap: fewer page faults).
     const Eigen::MatrixXd s = y.transpose() * y;
     d = options.balance ? symplectic_balance(a, s, q) : Eigen::VectorXd::Ones(n);
     dinv = d.cwiseInverse();
@@ -244,10 +252,10 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                  options.pbh.stability);
     if (options.require_detectable)
       detail::require_detectable(ref, ab, qb, options.pbh.rank, options.pbh.stability);
-    const Eigen::MatrixXd h = detail::hamiltonian(ab, sb, qb);
-    hnorm = h.norm();
-    schur = stable_ordered_schur(h);
+    h = detail::hamiltonian(ab, sb, qb);
   }
+  const double hnorm = h.norm();
+  OrderedSchur schur = detail::stable_ordered_schur_in_place(std::move(h));
 
   CareSolution out;
   out.hamiltonian_axis_distance = hnorm > 0.0 ? schur.min_abs_real / hnorm : 0.0;
@@ -260,19 +268,22 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
             " of " + std::to_string(2 * n) + " eigenvalues in the open left half-plane; need " +
             std::to_string(n) + ")");
 
-  const Eigen::MatrixXd u11 = schur.U.topLeftCorner(n, n);
-  const Eigen::MatrixXd u21 = schur.U.bottomLeftCorner(n, n);
-  const Eigen::MatrixXd t11 = schur.T.topLeftCorner(n, n);
-  schur.U.resize(0, 0); // the 2n x 2n factors are not needed further
-  schur.T.resize(0, 0);
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(u11.transpose());
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(schur.U.topLeftCorner(n, n).transpose());
   const double rcond = lu.rcond();
   if (!(rcond > 1e3 * std::numeric_limits<double>::epsilon()))
     throw convergence_error(ref, "stable invariant subspace is not a graph",
                             "U11 has reciprocal condition " + detail::fmt(rcond) +
                                 " (no stabilising solution at working precision)");
-  const Eigen::MatrixXd kb = detail::symmetric_part(lu.solve(u21.transpose()).transpose());
-  Eigen::MatrixXd k = detail::symmetric_part(dinv.asDiagonal() * kb * dinv.asDiagonal());
+  // K = U21 U11^-1, symmetrised: sym(X^T) = sym(X) exactly, so the transpose of the solve
+  // (U11^-T U21^T) is not formed.
+  Eigen::MatrixXd k = detail::symmetric_part(
+      dinv.asDiagonal() *
+      detail::symmetric_part(lu.solve(schur.U.bottomLeftCorner(n, n).transpose())) *
+      dinv.asDiagonal());
+  const Eigen::MatrixXd u11 = schur.U.topLeftCorner(n, n);
+  const Eigen::MatrixXd t11 = schur.T.topLeftCorner(n, n);
+  schur.U.resize(0, 0); // the 2n x 2n factors are not needed further
+  schur.T.resize(0, 0);
 
   detail::CareResidual res = detail::residual_y(a, y, q, k);
   out.schur_relative_residual = res.relative;
@@ -318,9 +329,8 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   // Schur form; the balancing is a similarity). The returned K is verified stabilising: by the
   // Lyapunov certificate, else by the eigenvalues of A - SK itself.
   out.closed_loop_poles = schur.values.head(n);
-  const Eigen::MatrixXd f = closed_loop(a, y, k);
-  if (!lyapunov_certifies_hurwitz(f, a, y, k)) {
-    const Eigen::VectorXcd poles = linalg::eigenvalues(f);
+  if (!lyapunov_certifies_hurwitz(a, y, q, k, res)) {
+    const Eigen::VectorXcd poles = linalg::eigenvalues(closed_loop(a, y, k));
     if (!hurwitz(poles))
       throw convergence_error(ref, "solution not stabilising",
                               "max Re lambda(A - B R^-1 B^T K) = " +
