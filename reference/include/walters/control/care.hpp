@@ -46,7 +46,11 @@ struct CareOptions {
 /// Result of solve_care().
 struct CareSolution {
   Eigen::MatrixXd K;                    ///< Stabilising solution (symmetric).
-  double relative_residual = 0.0;       ///< care_relative_residual() of `K`.
+  /// care_relative_residual() of `K`, evaluated in double with \f$S = Y^TY\f$ factored. Its
+  /// rounding error is up to about \f$(n + m)\,\varepsilon\f$, so a value below
+  /// \f$\varepsilon\f$ means "at the rounding level" (checked against a long-double
+  /// recomputation in tests/control/test_care_residual.cpp).
+  double relative_residual = 0.0;
   double schur_relative_residual = 0.0; ///< Relative residual before the Newton refinement.
   int newton_steps = 0;                 ///< Newton corrections accepted.
   double hamiltonian_axis_distance = 0.0; ///< \f$\min|\operatorname{Re}\lambda(H)|/\|H\|_F\f$.
