@@ -46,7 +46,10 @@ function(walters_add_boost_test_program target prefix label)
   file(WRITE "${main}.in" "#define BOOST_TEST_MODULE ${target}\n#include <boost/test/unit_test.hpp>\n")
   configure_file("${main}.in" "${main}" COPYONLY)
   add_executable(${target} "${main}" ${ARGN})
-  set_source_files_properties("${main}" PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  # The main defines BOOST_TEST_MODULE before Boost.Test is first included: no precompiled
+  # header, and never merged into a unity translation unit.
+  set_source_files_properties("${main}" PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+                                                   SKIP_UNITY_BUILD_INCLUSION ON)
   target_link_libraries(${target} PRIVATE walters_test_support)
   target_precompile_headers(${target} REUSE_FROM walters_test_pch)
   walters_set_warnings(${target})

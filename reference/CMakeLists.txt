@@ -13,6 +13,21 @@ target_precompile_headers(walters PRIVATE <Eigen/Dense> <complex> <string> <vect
                                           <limits> <algorithm> <stdexcept>)
 target_compile_features(walters PUBLIC cxx_std_20)
 set_target_properties(walters PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# In a unity build (the presets' default: CMAKE_UNITY_BUILD), one translation unit per topic
+# folder: Eigen's templates are instantiated once per topic instead of once per file, and the
+# seven topics still compile in parallel. File-local names must then be unique within a topic.
+if(CMAKE_UNITY_BUILD)
+  set_target_properties(walters PROPERTIES UNITY_BUILD_MODE GROUP)
+  foreach(source IN LISTS WALTERS_SOURCES)
+    file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}/src" "${source}")
+    string(REGEX MATCH "^[^/]+/" topic "${rel}")
+    if(topic STREQUAL "")
+      set(topic "core")
+    endif()
+    string(REPLACE "/" "" topic "${topic}")
+    set_source_files_properties("${source}" PROPERTIES UNITY_GROUP "walters_${topic}")
+  endforeach()
+endif()
 walters_set_warnings(walters)
 
 install(TARGETS walters EXPORT waltersTargets

@@ -53,26 +53,26 @@ Eigen::MatrixXd hamiltonian(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s,
   return h;
 }
 
-void require_stabilisable(const char* ref, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+void require_stabilisable(const char* care_ref, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                           double rank_tol, double stability_tol) {
   const PbhResult pbh = pbh_controllability(a, b, true, {rank_tol, stability_tol});
   if (!pbh.passed) {
     const PbhMode& mode = pbh.failing.front();
     throw not_stabilisable_error(
-        ref, "(A, B) not stabilisable",
+        care_ref, "(A, B) not stabilisable",
         "mode lambda = " + fmt(mode.eigenvalue) + " (not asymptotically stable) has sigma_min([A - lambda I, B]) = " +
             fmt(mode.sigma_min) + " <= PBH threshold " + fmt(pbh.threshold) + "; " +
             std::to_string(pbh.failing.size()) + " such mode(s)");
   }
 }
 
-void require_detectable(const char* ref, const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+void require_detectable(const char* care_ref, const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
                         double rank_tol, double stability_tol) {
   const PbhResult pbh = pbh_observability(a, q, true, {rank_tol, stability_tol});
   if (!pbh.passed) {
     const PbhMode& mode = pbh.failing.front();
     throw not_detectable_error(
-        ref, "(A, Q) not detectable",
+        care_ref, "(A, Q) not detectable",
         "mode lambda = " + fmt(mode.eigenvalue) + " (not asymptotically stable) has sigma_min([A - lambda I; Q]) = " +
             fmt(mode.sigma_min) + " <= PBH threshold " + fmt(pbh.threshold) + "; " +
             std::to_string(pbh.failing.size()) + " such mode(s)");
@@ -83,7 +83,7 @@ void require_detectable(const char* ref, const Eigen::MatrixXd& a, const Eigen::
 
 namespace {
 
-constexpr const char* ref = "Section 3.3.3 CARE";
+constexpr const char* care_ref = "Section 3.3.3 CARE";
 
 // Symplectic diagonal balancing: x = D x~ gives A~ = D^-1 A D, S~ = D^-1 S D^-1, Q~ = D Q D,
 // i.e. H~ = T^-1 H T with T = diag(D, D^-1). Powers of two keep the scaling exact.
@@ -205,33 +205,33 @@ Eigen::MatrixXd schur_newton_delta(const Eigen::MatrixXd& t11, const Eigen::Matr
 Eigen::MatrixXd care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                               const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                               const Eigen::MatrixXd& k) {
-  detail::check_care_problem(ref, a, b, q, r);
-  detail::require_shape(ref, "K", k, a.rows(), a.rows());
-  detail::require_finite(ref, "K", k);
+  detail::check_care_problem(care_ref, a, b, q, r);
+  detail::require_shape(care_ref, "K", k, a.rows(), a.rows());
+  detail::require_finite(care_ref, "K", k);
   return detail::require_finite_result(
-      ref, "residual R(K)", detail::residual_y(a, detail::riccati_factor(b, r), q, k).r);
+      care_ref, "residual R(K)", detail::residual_y(a, detail::riccati_factor(b, r), q, k).r);
 }
 
 double care_relative_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                               const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                               const Eigen::MatrixXd& k) {
-  detail::check_care_problem(ref, a, b, q, r);
-  detail::require_shape(ref, "K", k, a.rows(), a.rows());
-  detail::require_finite(ref, "K", k);
+  detail::check_care_problem(care_ref, a, b, q, r);
+  detail::require_shape(care_ref, "K", k, a.rows(), a.rows());
+  detail::require_finite(care_ref, "K", k);
   return detail::require_finite_result(
-      ref, "relative residual",
+      care_ref, "relative residual",
       detail::residual_y(a, detail::riccati_factor(b, r), detail::symmetric_part(q), k).relative);
 }
 
 CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                         const Eigen::MatrixXd& q_in, const Eigen::MatrixXd& r,
                         const CareOptions& options) {
-  detail::check_care_problem(ref, a, b, q_in, r);
+  detail::check_care_problem(care_ref, a, b, q_in, r);
   // 0 is a valid (unreachable) target: solve_care() then raises convergence_error.
-  check::non_negative(ref, "options.residual_tolerance", options.residual_tolerance);
-  check::non_negative(ref, "options.axis_tolerance", options.axis_tolerance);
-  check::at_least(ref, "options.max_newton_steps", options.max_newton_steps, 0);
-  detail::require_pbh_tolerance(ref, "options.pbh", options.pbh.rank, options.pbh.stability);
+  check::non_negative(care_ref, "options.residual_tolerance", options.residual_tolerance);
+  check::non_negative(care_ref, "options.axis_tolerance", options.axis_tolerance);
+  check::at_least(care_ref, "options.max_newton_steps", options.max_newton_steps, 0);
+  detail::require_pbh_tolerance(care_ref, "options.pbh", options.pbh.rank, options.pbh.stability);
   const Eigen::Index n = a.rows();
   const Eigen::MatrixXd q = detail::symmetric_part(q_in);
   // S = Y^T Y, Y = L^{-1} B^T: the residual and A - SK use the factor (O(n^2 m)).
@@ -248,10 +248,10 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
     // The existence conditions are tested on the balanced data: a diagonal state scaling does
     // not change stabilisability or detectability, but it makes the relative PBH threshold
     // meaningful for badly scaled states.
-    detail::require_stabilisable(ref, ab, dinv.asDiagonal() * b, options.pbh.rank,
+    detail::require_stabilisable(care_ref, ab, dinv.asDiagonal() * b, options.pbh.rank,
                                  options.pbh.stability);
     if (options.require_detectable)
-      detail::require_detectable(ref, ab, qb, options.pbh.rank, options.pbh.stability);
+      detail::require_detectable(care_ref, ab, qb, options.pbh.rank, options.pbh.stability);
     h = detail::hamiltonian(ab, sb, qb);
   }
   const double hnorm = h.norm();
@@ -261,7 +261,7 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   out.hamiltonian_axis_distance = hnorm > 0.0 ? schur.min_abs_real / hnorm : 0.0;
   if (!(schur.min_abs_real > options.axis_tolerance * hnorm) || schur.stable != n)
     throw imaginary_axis_error(
-        ref, "Hamiltonian eigenvalues on the imaginary axis",
+        care_ref, "Hamiltonian eigenvalues on the imaginary axis",
         "min |Re lambda(H)| = " + detail::fmt(schur.min_abs_real) + " <= " +
             detail::fmt(options.axis_tolerance) + " ||H||_F = " +
             detail::fmt(options.axis_tolerance * hnorm) + " (" + std::to_string(schur.stable) +
@@ -271,7 +271,7 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(schur.U.topLeftCorner(n, n).transpose());
   const double rcond = lu.rcond();
   if (!(rcond > 1e3 * std::numeric_limits<double>::epsilon()))
-    throw convergence_error(ref, "stable invariant subspace is not a graph",
+    throw convergence_error(care_ref, "stable invariant subspace is not a graph",
                             "U11 has reciprocal condition " + detail::fmt(rcond) +
                                 " (no stabilising solution at working precision)");
   // K = U21 U11^-1, symmetrised: sym(X^T) = sym(X) exactly, so the transpose of the solve
@@ -321,7 +321,7 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   const double rel = res.relative;
   out.relative_residual = rel;
   if (!(rel <= options.residual_tolerance))
-    throw convergence_error(ref, "CARE residual above tolerance",
+    throw convergence_error(care_ref, "CARE residual above tolerance",
                             "relative residual " + detail::fmt(rel) + " > " +
                                 detail::fmt(options.residual_tolerance) + " after " +
                                 std::to_string(out.newton_steps) + " Newton step(s)");
@@ -332,7 +332,7 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   if (!lyapunov_certifies_hurwitz(a, y, q, k, res)) {
     const Eigen::VectorXcd poles = linalg::eigenvalues(closed_loop(a, y, k));
     if (!hurwitz(poles))
-      throw convergence_error(ref, "solution not stabilising",
+      throw convergence_error(care_ref, "solution not stabilising",
                               "max Re lambda(A - B R^-1 B^T K) = " +
                                   detail::fmt(poles.real().maxCoeff()) + " >= 0");
   }

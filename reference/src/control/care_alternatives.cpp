@@ -13,7 +13,7 @@
 namespace walters::control {
 
 namespace {
-bool hurwitz(const Eigen::MatrixXd& m) {
+bool is_hurwitz(const Eigen::MatrixXd& m) {
   return (linalg::eigenvalues(m).real().array() < 0.0).all();
 }
 } // namespace
@@ -59,7 +59,7 @@ IterativeCareSolution solve_care_sign(const Eigen::MatrixXd& a, const Eigen::Mat
   rhs << z.topLeftCorner(n, n) + Eigen::MatrixXd::Identity(n, n), z.bottomLeftCorner(n, n);
   out.K = detail::symmetric_part(lhs.colPivHouseholderQr().solve(-rhs));
   out.relative_residual = detail::residual_y(a, detail::riccati_factor(b, r), q, out.K).relative;
-  if (!hurwitz(a - s * out.K))
+  if (!is_hurwitz(a - s * out.K))
     throw convergence_error(ref, "solution not stabilising", "A - B R^-1 B^T K is not Hurwitz");
   return out;
 }
@@ -77,7 +77,7 @@ IterativeCareSolution solve_care_newton_kleinman(const Eigen::MatrixXd& a,
   const Eigen::MatrixXd q = detail::symmetric_part(q_in);
   const Eigen::MatrixXd rs = detail::symmetric_part(r);
   const Eigen::LLT<Eigen::MatrixXd> llt(rs);
-  if (!hurwitz(a - b * g0))
+  if (!is_hurwitz(a - b * g0))
     throw convergence_error(ref, "initial gain not stabilising", "A - B G0 is not Hurwitz");
   Eigen::MatrixXd g = g0;
   IterativeCareSolution out;
@@ -113,7 +113,7 @@ IterativeCareSolution solve_care_newton_kleinman(const Eigen::MatrixXd& a,
   if (!(best <= 1e-10))
     throw convergence_error(ref, "CARE residual above tolerance",
                             "relative residual " + detail::fmt(best) + " > 1e-10");
-  if (!hurwitz(a - b * g))
+  if (!is_hurwitz(a - b * g))
     throw convergence_error(ref, "solution not stabilising", "A - B R^-1 B^T K is not Hurwitz");
   return out;
 }

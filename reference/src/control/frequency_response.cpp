@@ -12,13 +12,13 @@
 namespace walters::control {
 
 namespace {
-constexpr const char* ref = "Section 3.3.3 frequency response";
+constexpr const char* frequency_response_ref = "Section 3.3.3 frequency response";
 
 void check_index(const FrequencyResponse& f, Eigen::Index out, Eigen::Index in) {
   const Eigen::Index p = f.values.empty() ? 0 : f.values.front().rows();
   const Eigen::Index m = f.values.empty() ? 0 : f.values.front().cols();
   if (out < 0 || out >= p || in < 0 || in >= m)
-    throw dimension_error(ref, "index out of range",
+    throw dimension_error(frequency_response_ref, "index out of range",
                           "(out, in) must index a " + std::to_string(p) + "x" + std::to_string(m) +
                               " response, got (" + std::to_string(out) + ", " + std::to_string(in) + ")");
 }
@@ -53,22 +53,22 @@ double hessenberg_solve(const Eigen::MatrixXd& h, std::complex<double> s, Eigen:
 FrequencyResponse frequency_response(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                      const Eigen::MatrixXd& c, const Eigen::MatrixXd& d,
                                      const Eigen::VectorXd& omega) {
-  detail::require_nonempty_square(ref, "A", a);
+  detail::require_nonempty_square(frequency_response_ref, "A", a);
   const Eigen::Index n = a.rows();
   if (b.rows() != n || b.cols() == 0)
-    throw dimension_error(ref, "mismatched shapes",
+    throw dimension_error(frequency_response_ref, "mismatched shapes",
                           "B must have " + std::to_string(n) + " rows and >= 1 column, got " +
                               detail::shape(b));
   if (c.cols() != n || c.rows() == 0)
-    throw dimension_error(ref, "mismatched shapes",
+    throw dimension_error(frequency_response_ref, "mismatched shapes",
                           "C must have " + std::to_string(n) + " columns and >= 1 row, got " +
                               detail::shape(c));
-  detail::require_shape(ref, "D", d, c.rows(), b.cols());
-  detail::require_finite(ref, "A", a);
-  detail::require_finite(ref, "B", b);
-  detail::require_finite(ref, "C", c);
-  detail::require_finite(ref, "D", d);
-  detail::require_finite(ref, "omega", omega);
+  detail::require_shape(frequency_response_ref, "D", d, c.rows(), b.cols());
+  detail::require_finite(frequency_response_ref, "A", a);
+  detail::require_finite(frequency_response_ref, "B", b);
+  detail::require_finite(frequency_response_ref, "C", c);
+  detail::require_finite(frequency_response_ref, "D", d);
+  detail::require_finite(frequency_response_ref, "omega", omega);
 
   const linalg::Hessenberg hess = linalg::hessenberg(a);
   const Eigen::MatrixXd& h = hess.H;
@@ -88,7 +88,7 @@ FrequencyResponse frequency_response(const Eigen::MatrixXd& a, const Eigen::Matr
     x = bt;
     const double pivot = hessenberg_solve(h, {0.0, omega(k)}, work, x);
     if (!(pivot > floor))
-      throw convergence_error(ref, "j omega is an eigenvalue of A",
+      throw convergence_error(frequency_response_ref, "j omega is an eigenvalue of A",
                               "omega = " + detail::fmt(omega(k)) + " rad/s: smallest pivot " +
                                   detail::fmt(pivot));
     out.values.push_back(ct * x + dc);
@@ -118,24 +118,24 @@ Eigen::VectorXd FrequencyResponse::phase_deg(Eigen::Index out, Eigen::Index in, 
 }
 
 double magnitude_db(std::complex<double> z) {
-  check::finite(ref, "z.real()", z.real());
-  check::finite(ref, "z.imag()", z.imag());
+  check::finite(frequency_response_ref, "z.real()", z.real());
+  check::finite(frequency_response_ref, "z.imag()", z.imag());
   return 20.0 * std::log10(std::abs(z));
 }
 
 double phase_deg(std::complex<double> z) {
-  check::finite(ref, "z.real()", z.real());
-  check::finite(ref, "z.imag()", z.imag());
+  check::finite(frequency_response_ref, "z.real()", z.real());
+  check::finite(frequency_response_ref, "z.imag()", z.imag());
   return std::arg(z) * 180.0 / std::numbers::pi;
 }
 
 Eigen::VectorXd logspace_omega(double lo, double hi, int count) {
-  check::positive(ref, "lowest frequency", lo);
-  check::positive(ref, "highest frequency", hi);
+  check::positive(frequency_response_ref, "lowest frequency", lo);
+  check::positive(frequency_response_ref, "highest frequency", hi);
   if (!(hi > lo))
-    throw walters::domain_error(ref, "highest frequency must exceed the lowest, got " +
+    throw walters::domain_error(frequency_response_ref, "highest frequency must exceed the lowest, got " +
                                          format_value(hi) + " <= " + format_value(lo));
-  check::at_least(ref, "number of frequencies", count, 2);
+  check::at_least(frequency_response_ref, "number of frequencies", count, 2);
   Eigen::VectorXd w(count);
   const double a = std::log10(lo), b = std::log10(hi);
   for (int k = 0; k < count; ++k) w(k) = std::pow(10.0, a + (b - a) * k / (count - 1));

@@ -15,7 +15,7 @@
 namespace walters::control {
 
 namespace {
-constexpr const char* ref = "Section 3.3.3 LQR margins";
+constexpr const char* lqr_margins_ref = "Section 3.3.3 LQR margins";
 using cd = std::complex<double>;
 constexpr double inf = std::numeric_limits<double>::infinity();
 
@@ -48,30 +48,30 @@ template <class F> double bisect(F&& f, double w0, double w1) {
 
 LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& g,
                        const Eigen::MatrixXd& r, const Eigen::VectorXd& omega) {
-  detail::require_nonempty_square(ref, "A", a);
+  detail::require_nonempty_square(lqr_margins_ref, "A", a);
   const Eigen::Index n = a.rows();
   if (b.rows() != n || b.cols() == 0)
-    throw dimension_error(ref, "mismatched shapes", "B must have " + std::to_string(n) + " rows, got " + detail::shape(b));
+    throw dimension_error(lqr_margins_ref, "mismatched shapes", "B must have " + std::to_string(n) + " rows, got " + detail::shape(b));
   const Eigen::Index m = b.cols();
-  detail::require_shape(ref, "G", g, m, n);
-  detail::require_shape(ref, "R", r, m, m);
-  detail::require_finite(ref, "A", a);
-  detail::require_finite(ref, "B", b);
-  detail::require_finite(ref, "G", g);
-  detail::require_finite(ref, "R", r);
-  detail::require_finite(ref, "omega", omega);
-  detail::require_r_spd(ref, r);
+  detail::require_shape(lqr_margins_ref, "G", g, m, n);
+  detail::require_shape(lqr_margins_ref, "R", r, m, m);
+  detail::require_finite(lqr_margins_ref, "A", a);
+  detail::require_finite(lqr_margins_ref, "B", b);
+  detail::require_finite(lqr_margins_ref, "G", g);
+  detail::require_finite(lqr_margins_ref, "R", r);
+  detail::require_finite(lqr_margins_ref, "omega", omega);
+  detail::require_r_spd(lqr_margins_ref, r);
   if (omega.size() < 2 || !(omega(0) > 0.0))
-    throw walters::domain_error(ref, "omega must have >= 2 positive increasing entries, got " +
+    throw walters::domain_error(lqr_margins_ref, "omega must have >= 2 positive increasing entries, got " +
                                          std::to_string(omega.size()) + " entries" +
                                          (omega.size() ? ", the first " + format_value(omega(0)) : ""));
   for (Eigen::Index k = 1; k < omega.size(); ++k)
     if (!(omega(k) > omega(k - 1)))
-      throw walters::domain_error(ref, "omega must be increasing, got " + format_value(omega(k)) +
+      throw walters::domain_error(lqr_margins_ref, "omega must be increasing, got " + format_value(omega(k)) +
                                            " after " + format_value(omega(k - 1)));
   const Eigen::MatrixXd acl = a - b * g;
   if (!hurwitz_c(acl.cast<cd>()))
-    throw convergence_error(ref, "closed loop not stabilising", "A - B G is not Hurwitz");
+    throw convergence_error(lqr_margins_ref, "closed loop not stabilising", "A - B G is not Hurwitz");
 
   LqrMargins out;
   out.r_diagonal = (r - Eigen::MatrixXd(r.diagonal().asDiagonal())).norm() == 0.0;
@@ -142,13 +142,13 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
 
 LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& g,
                        const Eigen::MatrixXd& r) {
-  detail::require_nonempty_square(ref, "A", a);
-  detail::require_finite(ref, "A", a);
-  detail::require_shape(ref, "G", g, b.cols(), a.rows());
-  detail::require_finite(ref, "B", b);
-  detail::require_finite(ref, "G", g);
+  detail::require_nonempty_square(lqr_margins_ref, "A", a);
+  detail::require_finite(lqr_margins_ref, "A", a);
+  detail::require_shape(lqr_margins_ref, "G", g, b.cols(), a.rows());
+  detail::require_finite(lqr_margins_ref, "B", b);
+  detail::require_finite(lqr_margins_ref, "G", g);
   if (b.rows() != a.rows())
-    throw dimension_error(ref, "mismatched shapes", "B must have " + std::to_string(a.rows()) + " rows, got " + detail::shape(b));
+    throw dimension_error(lqr_margins_ref, "mismatched shapes", "B must have " + std::to_string(a.rows()) + " rows, got " + detail::shape(b));
   Eigen::VectorXd mags(2 * a.rows());
   mags << linalg::eigenvalues(a).cwiseAbs(),
       linalg::eigenvalues(Eigen::MatrixXd(a - b * g)).cwiseAbs();

@@ -13,7 +13,7 @@ namespace walters::control {
 
 namespace {
 
-constexpr const char* ref = "Section 3.3.3 ordered Schur form";
+constexpr const char* ordered_schur_ref = "Section 3.3.3 ordered Schur form";
 
 OrderedSchur finish(linalg::RealSchur&& schur, bool at_axis) {
   if (at_axis) schur.selected = (schur.values.real().array() < 0.0).count();
@@ -26,16 +26,16 @@ OrderedSchur finish(linalg::RealSchur&& schur, bool at_axis) {
   for (Eigen::Index i = 0; i < out.values.size(); ++i)
     out.min_abs_real = std::min(out.min_abs_real, std::abs(out.values(i).real()));
   if (at_axis) out.min_abs_real = 0.0;
-  detail::require_finite_result(ref, "Schur factor U", out.U);
-  detail::require_finite_result(ref, "Schur form T", out.T);
+  detail::require_finite_result(ordered_schur_ref, "Schur factor U", out.U);
+  detail::require_finite_result(ordered_schur_ref, "Schur form T", out.T);
   return out;
 }
 
 } // namespace
 
 OrderedSchur stable_ordered_schur(const Eigen::MatrixXd& m) {
-  detail::require_nonempty_square(ref, "M", m);
-  detail::require_finite(ref, "M", m);
+  detail::require_nonempty_square(ordered_schur_ref, "M", m);
+  detail::require_finite(ordered_schur_ref, "M", m);
   linalg::RealSchur schur;
   bool at_axis = false;
   try {
@@ -44,11 +44,11 @@ OrderedSchur stable_ordered_schur(const Eigen::MatrixXd& m) {
     // info = n + 2: after reordering, rounding moved an eigenvalue across the imaginary axis,
     // i.e. an eigenvalue lies on the axis at working precision. Report that as distance 0
     // (callers refuse it as an imaginary-axis case) with the unordered Schur form.
-    if (e.info() != m.rows() + 2) throw convergence_error(ref, "real Schur form not computed", e.what());
+    if (e.info() != m.rows() + 2) throw convergence_error(ordered_schur_ref, "real Schur form not computed", e.what());
     try {
       schur = linalg::ordered_real_schur(m);
     } catch (const linalg::lapack_error& e2) {
-      throw convergence_error(ref, "real Schur form not computed", e2.what());
+      throw convergence_error(ordered_schur_ref, "real Schur form not computed", e2.what());
     }
     at_axis = true;
   }
@@ -58,15 +58,15 @@ OrderedSchur stable_ordered_schur(const Eigen::MatrixXd& m) {
 namespace detail {
 
 OrderedSchur stable_ordered_schur_in_place(Eigen::MatrixXd&& m) {
-  require_nonempty_square(ref, "M", m);
-  require_finite(ref, "M", m);
+  require_nonempty_square(ordered_schur_ref, "M", m);
+  require_finite(ordered_schur_ref, "M", m);
   linalg::RealSchur schur;
   bool perturbed = false;
   try {
     schur = linalg::detail::ordered_real_schur_in_place(std::move(m), linalg::SchurSelect::open_left,
                                                         perturbed);
   } catch (const linalg::lapack_error& e) {
-    throw convergence_error(ref, "real Schur form not computed", e.what());
+    throw convergence_error(ordered_schur_ref, "real Schur form not computed", e.what());
   }
   // info = n + 2 (see stable_ordered_schur()): distance 0, with the Schur form LAPACK returned.
   return finish(std::move(schur), perturbed);

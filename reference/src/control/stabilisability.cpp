@@ -12,7 +12,7 @@
 namespace walters::control {
 namespace {
 
-constexpr const char* ref = "Section 3.3.3 PBH test";
+constexpr const char* stabilisability_ref = "Section 3.3.3 PBH test";
 
 // sigma_min of [A - lambda I, B] (n x (n+m)), exact (divide-and-conquer SVD); real arithmetic
 // for a real lambda (the same singular values at a quarter of the work).
@@ -172,18 +172,18 @@ PbhResult compressed(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, bool on
 
 PbhResult pbh_controllability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                               bool only_unstable, const PbhTolerance& tol) {
-  detail::require_nonempty_square(ref, "A", a);
+  detail::require_nonempty_square(stabilisability_ref, "A", a);
   if (b.rows() != a.rows())
-    throw dimension_error(ref, "mismatched shapes",
+    throw dimension_error(stabilisability_ref, "mismatched shapes",
                           "B must have " + std::to_string(a.rows()) + " rows, got " +
                               detail::shape(b));
-  detail::require_finite(ref, "A", a);
-  detail::require_finite(ref, "B", b);
-  detail::require_pbh_tolerance(ref, "tol", tol.rank, tol.stability);
+  detail::require_finite(stabilisability_ref, "A", a);
+  detail::require_finite(stabilisability_ref, "B", b);
+  detail::require_pbh_tolerance(stabilisability_ref, "tol", tol.rank, tol.stability);
   const Eigen::Index n = a.rows();
   PbhResult result;
   result.threshold = detail::require_finite_result(
-      ref, "rank threshold tol.rank ||[A B]||_F",
+      stabilisability_ref, "rank threshold tol.rank ||[A B]||_F",
       tol.rank * std::sqrt(a.squaredNorm() + b.squaredNorm()));
   if (b.cols() > 0) {
     // sigma_min([X, B]) >= sigma_n(B): a B of full row rank well above the threshold passes
@@ -206,14 +206,14 @@ PbhResult pbh_controllability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
 
 PbhResult pbh_observability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c,
                             bool only_unstable, const PbhTolerance& tol) {
-  detail::require_nonempty_square(ref, "A", a);
+  detail::require_nonempty_square(stabilisability_ref, "A", a);
   if (c.cols() != a.cols())
-    throw dimension_error(ref, "mismatched shapes",
+    throw dimension_error(stabilisability_ref, "mismatched shapes",
                           "C must have " + std::to_string(a.cols()) + " columns, got " +
                               detail::shape(c));
   // Named here: the transposed call below would report A^T and C^T as "A" and "B".
-  detail::require_finite(ref, "A", a);
-  detail::require_finite(ref, "C", c);
+  detail::require_finite(stabilisability_ref, "A", a);
+  detail::require_finite(stabilisability_ref, "C", c);
   // sigma([A - lambda I; C]) = sigma([A^T - conj(lambda) I, C^T]); A^T has the same modes.
   return pbh_controllability(a.transpose(), c.transpose(), only_unstable, tol);
 }

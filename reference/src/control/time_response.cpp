@@ -10,40 +10,40 @@
 namespace walters::control {
 
 namespace {
-constexpr const char* ref = "Section 3.3.3 time response";
+constexpr const char* time_response_ref = "Section 3.3.3 time response";
 
 void check_ab(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  detail::require_nonempty_square(ref, "A", a);
+  detail::require_nonempty_square(time_response_ref, "A", a);
   if (b.rows() != a.rows() || b.cols() == 0)
-    throw dimension_error(ref, "mismatched shapes",
+    throw dimension_error(time_response_ref, "mismatched shapes",
                           "B must have " + std::to_string(a.rows()) + " rows and >= 1 column, got " +
                               detail::shape(b));
-  detail::require_finite(ref, "A", a);
-  detail::require_finite(ref, "B", b);
+  detail::require_finite(time_response_ref, "A", a);
+  detail::require_finite(time_response_ref, "B", b);
 }
 
 void check_cd(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c,
               const Eigen::MatrixXd& d) {
   if (c.cols() != a.rows() || c.rows() == 0)
-    throw dimension_error(ref, "mismatched shapes",
+    throw dimension_error(time_response_ref, "mismatched shapes",
                           "C must have " + std::to_string(a.rows()) + " columns and >= 1 row, got " +
                               detail::shape(c));
-  detail::require_shape(ref, "D", d, c.rows(), b.cols());
-  detail::require_finite(ref, "C", c);
-  detail::require_finite(ref, "D", d);
+  detail::require_shape(time_response_ref, "D", d, c.rows(), b.cols());
+  detail::require_finite(time_response_ref, "C", c);
+  detail::require_finite(time_response_ref, "D", d);
 }
 } // namespace
 
 ZohModel zoh_discretise(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double h) {
   check_ab(a, b);
-  check::positive(ref, "sample interval h", h);
+  check::positive(time_response_ref, "sample interval h", h);
   const Eigen::Index n = a.rows(), m = b.cols();
   Eigen::MatrixXd big = Eigen::MatrixXd::Zero(n + m, n + m);
   big.topLeftCorner(n, n) = a * h;
   big.topRightCorner(n, m) = b * h;
   const Eigen::MatrixXd e = big.exp();
   if (!e.allFinite())
-    throw walters::domain_error(ref, "exp([A B; 0 0] h) must be finite (A h overflows), got a "
+    throw walters::domain_error(time_response_ref, "exp([A B; 0 0] h) must be finite (A h overflows), got a "
                                      "non-finite entry for h = " + format_value(h));
   return {e.topLeftCorner(n, n), e.topRightCorner(n, m)};
 }
@@ -55,15 +55,15 @@ TimeResponse simulate_zoh(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   check_cd(a, b, c, d);
   const Eigen::Index n = a.rows(), m = b.cols();
   if (u.cols() != m || u.rows() == 0)
-    throw dimension_error(ref, "mismatched shapes",
+    throw dimension_error(time_response_ref, "mismatched shapes",
                           "u must have " + std::to_string(m) + " columns and >= 1 row, got " +
                               detail::shape(u));
-  detail::require_finite(ref, "u", u);
+  detail::require_finite(time_response_ref, "u", u);
   if (x0.size() != 0 && x0.size() != n)
-    throw dimension_error(ref, "mismatched shapes",
+    throw dimension_error(time_response_ref, "mismatched shapes",
                           "x0 must have " + std::to_string(n) + " entries, got " +
                               std::to_string(x0.size()));
-  detail::require_finite(ref, "x0", x0);
+  detail::require_finite(time_response_ref, "x0", x0);
   const ZohModel zoh = zoh_discretise(a, b, h);
   const Eigen::Index steps = u.rows();
   TimeResponse out;
@@ -77,7 +77,7 @@ TimeResponse simulate_zoh(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   }
   out.y = out.x * c.transpose() + u * d.transpose();
   if (!out.x.allFinite() || !out.y.allFinite())
-    throw walters::domain_error(ref, "the sampled response must stay finite (it overflows: A is "
+    throw walters::domain_error(time_response_ref, "the sampled response must stay finite (it overflows: A is "
                                      "unstable over this horizon), got a non-finite sample");
   return out;
 }
@@ -87,13 +87,13 @@ TimeResponse step_response(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                            double t_end, double h) {
   check_ab(a, b);
   if (input < 0 || input >= b.cols())
-    throw dimension_error(ref, "index out of range",
+    throw dimension_error(time_response_ref, "index out of range",
                           "input index must be in [0, " + std::to_string(b.cols()) + "), got " +
                               std::to_string(input));
-  check::non_negative(ref, "final time t_end", t_end);
-  check::positive(ref, "sample interval h", h);
+  check::non_negative(time_response_ref, "final time t_end", t_end);
+  check::positive(time_response_ref, "sample interval h", h);
   if (!(t_end / h <= 1e7))
-    throw walters::domain_error(ref, "sample count t_end/h must be <= 1e7, got " +
+    throw walters::domain_error(time_response_ref, "sample count t_end/h must be <= 1e7, got " +
                                          format_value(t_end / h));
   const auto steps = static_cast<Eigen::Index>(std::floor(t_end / h * (1.0 + 1e-12))) + 1;
   Eigen::MatrixXd u = Eigen::MatrixXd::Zero(steps, b.cols());

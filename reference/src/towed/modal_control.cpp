@@ -17,7 +17,7 @@
 namespace walters::towed {
 
 namespace {
-constexpr const char* eq = "Section 3.3.3 Bryson weights";
+constexpr const char* modal_control_eq = "Section 3.3.3 Bryson weights";
 constexpr double deg = std::numbers::pi / 180.0;
 constexpr const char* eq_response = "Figure 5-18 gust response";
 constexpr const char* eq_mode = "Eq. (3.75) flexible mode";
@@ -54,9 +54,9 @@ BrysonMaxima nominal_bryson_maxima() {
 }
 
 ModalDesign modal_lqr(const StateSpace& model, const BrysonMaxima& x, ControlSet controls) {
-  check_maxima(eq, x, true);
-  walters::detail::finite_entries(eq, "model.A", model.A);
-  walters::detail::finite_entries(eq, "model.B", model.B);
+  check_maxima(modal_control_eq, x, true);
+  walters::detail::finite_entries(modal_control_eq, "model.A", model.A);
+  walters::detail::finite_entries(modal_control_eq, "model.B", model.B);
   Eigen::VectorXd y_max(6);
   y_max << x.u, x.w, x.theta, x.q, x.delta, x.nu;
   const Eigen::MatrixXd b = control_columns(model, controls);
