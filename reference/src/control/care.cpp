@@ -200,6 +200,11 @@ Eigen::MatrixXd schur_newton_delta(const Eigen::MatrixXd& t11, const Eigen::Matr
   return d.cwiseInverse().asDiagonal() * z * d.cwiseInverse().asDiagonal();
 }
 
+CareSolution solve_care_from_hamiltonian(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                                         const Eigen::MatrixXd& y, const Eigen::VectorXd& d,
+                                         const Eigen::VectorXd& dinv, Eigen::MatrixXd&& h,
+                                         const CareOptions& options);
+
 } // namespace
 
 Eigen::MatrixXd care_residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
@@ -247,13 +252,39 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
     const Eigen::MatrixXd qb = d.asDiagonal() * q * d.asDiagonal();
     // The existence conditions are tested on the balanced data: a diagonal state scaling does
     // not change stabilisability or detectability, but it makes the relative PBH threshold
-    // meaningful for badly scaled states.
-    detail::require_stabilisable(care_ref, ab, dinv.asDiagonal() * b, options.pbh.rank,
-                                 options.pbh.stability);
-    if (options.require_detectable)
-      detail::require_detectable(care_ref, ab, qb, options.pbh.rank, options.pbh.stability);
+    // meaningful for badly scaled states. Stabilisability needs no test when the solve
+    // succeeds: the returned K is verified stabilising, so G = R^-1 B^T K itself makes A - BG
+    // Hurwitz. Its PBH test runs only when the solve fails, to name that cause (below).
+    if (options.require_detectable) {
+      try {
+        detail::require_detectable(care_ref, ab, qb, options.pbh.rank, options.pbh.stability);
+      } catch (const not_detectable_error&) {
+        detail::require_stabilisable(care_ref, ab, dinv.asDiagonal() * b, options.pbh.rank,
+                                     options.pbh.stability);
+        throw;
+      }
+    }
     h = detail::hamiltonian(ab, sb, qb);
   }
+  try {
+    return solve_care_from_hamiltonian(a, q, y, d, dinv, std::move(h), options);
+  } catch (const std::exception&) {
+    // Not stabilisable is the first cause to report (the thesis's existence condition).
+    detail::require_stabilisable(care_ref, dinv.asDiagonal() * a * d.asDiagonal(),
+                                 dinv.asDiagonal() * b, options.pbh.rank, options.pbh.stability);
+    throw;
+  }
+}
+
+namespace {
+
+// The Schur method, the Newton refinement and the verification of solve_care() from the
+// balanced Hamiltonian h (D^-1 A D, D^-1 S D^-1, D Q D).
+CareSolution solve_care_from_hamiltonian(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q,
+                                         const Eigen::MatrixXd& y, const Eigen::VectorXd& d,
+                                         const Eigen::VectorXd& dinv, Eigen::MatrixXd&& h,
+                                         const CareOptions& options) {
+  const Eigen::Index n = a.rows();
   const double hnorm = h.norm();
   OrderedSchur schur = detail::stable_ordered_schur_in_place(std::move(h));
 
@@ -339,6 +370,8 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   out.K = std::move(k);
   return out;
 }
+
+} // namespace
 
 CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                         const Eigen::MatrixXd& q, const Eigen::MatrixXd& r) {

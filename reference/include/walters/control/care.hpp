@@ -111,7 +111,10 @@ struct CareSolution {
 /// \return \f$K\f$, its relative residual and diagnostics.
 /// \throws dimension_error (shapes), non_finite_error (NaN/Inf), r_not_positive_definite_error,
 ///         q_not_symmetric_error, not_stabilisable_error (PBH test on the balanced
-///         \f$(D^{-1}AD, D^{-1}B)\f$), not_detectable_error (PBH test on the balanced
+///         \f$(D^{-1}AD, D^{-1}B)\f$, run when the solve fails or \f$(A, Q)\f$ is not
+///         detectable: a returned \f$K\f$ is verified stabilising, which proves
+///         \f$(A, B)\f$ stabilisable; it takes precedence over every other cause),
+///         not_detectable_error (PBH test on the balanced
 ///         \f$(D^{-1}AD, DQD)\f$, when required),
 ///         imaginary_axis_error (Hamiltonian eigenvalues on the axis), convergence_error (the
 ///         stable subspace is not a graph, the residual stays above the tolerance, or
