@@ -142,10 +142,17 @@ MatrixXd riccati(const MatrixXd& a, const MatrixXd& s, const MatrixXd& q, const 
   MatrixXd x = u11.transpose().partialPivLu().solve(u21.transpose()).transpose();
   x = alpha * detail::symmetric_part(x);
   const MatrixXd res = a.transpose() * x + x * a - x * s * x + q;
-  const double den = q.norm() + 2.0 * a.norm() * x.norm() + s.norm() * x.squaredNorm();
-  if (den > 0.0 && res.norm() > 1e-8 * den)
+  // A residual that cannot be evaluated (overflow to inf, NaN) fails the check: it is never
+  // passed for want of a number.
+  const double xn = x.stableNorm(), rn = res.stableNorm();
+  const double den = q.stableNorm() + 2.0 * a.stableNorm() * xn + s.stableNorm() * xn * xn;
+  if (!(std::isfinite(rn) && std::isfinite(den)))
+    throw gamma_not_attainable_error(synth_ref, which + " Riccati solution not verifiable",
+                                     "its residual must be finite, got ||R||_F = " + detail::fmt(rn) +
+                                         " against terms of size " + detail::fmt(den) + at);
+  if (!(rn <= 1e-8 * den))
     throw gamma_not_attainable_error(synth_ref, which + " Riccati solution inaccurate (gamma too close to optimal)",
-                                     "the relative residual must be <= 1e-8, got " + detail::fmt(res.norm() / den) + at);
+                                     "the relative residual must be <= 1e-8, got " + detail::fmt(rn / den) + at);
   return x;
 }
 

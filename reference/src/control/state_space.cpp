@@ -2,6 +2,7 @@
 
 #include "walters/control/lyapunov.hpp"
 #include "walters/control/synthesis_errors.hpp"
+#include "walters/error.hpp"
 #include "validate.hpp"
 
 
@@ -33,6 +34,11 @@ void check_system(const char* ref, const std::string& name, const StateSpace& s,
 } // namespace
 
 void check_state_space(const char* reference, const char* name, const StateSpace& sys) {
+  constexpr const char* self = "Section 6.2 state space";
+  if (reference == nullptr)
+    throw walters::domain_error(self, "reference must be a non-null string, got nullptr");
+  if (name == nullptr)
+    throw walters::domain_error(self, "name must be a non-null string, got nullptr");
   check_system(reference, name, sys, false);
 }
 
