@@ -6,9 +6,11 @@
 #include "walters/control/care.hpp"
 #include "walters/control/kalman.hpp"
 #include "walters/control/synthesis_errors.hpp"
+#include "walters/error.hpp"
 
 #include <cmath>
 #include <random>
+#include <string>
 
 BOOST_AUTO_TEST_SUITE(test_kalman)
 
@@ -90,6 +92,13 @@ BOOST_AUTO_TEST_CASE(preconditions) {
   BOOST_CHECK_THROW((void)ctl::kalman(a, g, c2, MatrixXd::Identity(2, 2), m1(1.0)), ctl::not_detectable_error);
   BOOST_CHECK_THROW((void)ctl::kalman(a, g, MatrixXd::Ones(1, 3), MatrixXd::Identity(2, 2), m1(1.0)), ctl::dimension_error);
   BOOST_CHECK_THROW((void)ctl::kalman(a, g, c, MatrixXd::Identity(3, 3), m1(1.0)), ctl::dimension_error);
+  // G W G^T overflows (entries 1e400): named as such, not as the dual CARE's Q.
+  try {
+    (void)ctl::kalman(a, 1e200 * g, c, MatrixXd::Identity(2, 2), m1(1.0));
+    BOOST_ERROR("an overflowing G W G^T was accepted");
+  } catch (const walters::domain_error& e) {
+    BOOST_TEST(std::string(e.what()).find("G W G^T") != std::string::npos);
+  }
   MatrixXd bad = a;
   bad(0, 1) = std::nan("");
   BOOST_CHECK_THROW((void)ctl::kalman(bad, g, c, MatrixXd::Identity(2, 2), m1(1.0)), ctl::non_finite_error);

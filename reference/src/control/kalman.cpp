@@ -62,6 +62,8 @@ KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Ei
                                    " unobservable (sigma_min = " + detail::fmt(det.failing.front().sigma_min) +
                                    " <= " + detail::fmt(det.threshold) + ") and not asymptotically stable");
   const Eigen::MatrixXd gwg = detail::symmetric_part(g * detail::symmetric_part(w) * g.transpose());
+  // Named here: overflowing G W G^T would otherwise surface as the dual CARE's "Q".
+  detail::require_finite_result(ref, "the process-noise covariance G W G^T", gwg);
   CareOptions opts;
   opts.require_detectable = false; // (A, G W^1/2) need only have no uncontrollable mode on the axis
   // Precise sensors (tiny V) and LTR noise make ||H||_F large while slow filter poles stay well

@@ -33,7 +33,8 @@ struct KalmanResult {
 /// \throws dimension_error, non_finite_error, covariance_error (\f$V\f$ or \f$W\f$),
 ///         not_detectable_error (\f$(A, C)\f$), and what solve_care() throws
 ///         (imaginary_axis_error when a mode on the imaginary axis is neither observed nor
-///         excited, convergence_error).
+///         excited, convergence_error); walters::domain_error when
+///         \f$GWG^T\f$ overflows.
 [[nodiscard]] KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g,
                                   const Eigen::MatrixXd& c, const Eigen::MatrixXd& w,
                                   const Eigen::MatrixXd& v);
