@@ -242,6 +242,12 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   // S = Y^T Y, Y = L^{-1} B^T: the residual and A - SK use the factor (O(n^2 m)).
   const Eigen::MatrixXd y = detail::riccati_factor(b, r);
   Eigen::VectorXd d, dinv;
+  // Not stabilisable is the first cause to report (the thesis's existence condition), tested
+  // on the balanced (D^-1 A D, D^-1 B) once d is known.
+  const auto require_stabilisable = [&] {
+    detail::require_stabilisable(care_ref, dinv.asDiagonal() * a * d.asDiagonal(),
+                                 dinv.asDiagonal() * b, options.pbh.rank, options.pbh.stability);
+  };
   Eigen::MatrixXd h;
   { // The balanced data, released once H is formed (smaller peak heap: fewer page faults).
     const Eigen::MatrixXd s = y.transpose() * y;
@@ -259,8 +265,7 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
       try {
         detail::require_detectable(care_ref, ab, qb, options.pbh.rank, options.pbh.stability);
       } catch (const not_detectable_error&) {
-        detail::require_stabilisable(care_ref, ab, dinv.asDiagonal() * b, options.pbh.rank,
-                                     options.pbh.stability);
+        require_stabilisable();
         throw;
       }
     }
@@ -269,9 +274,7 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   try {
     return solve_care_from_hamiltonian(a, q, y, d, dinv, std::move(h), options);
   } catch (const std::exception&) {
-    // Not stabilisable is the first cause to report (the thesis's existence condition).
-    detail::require_stabilisable(care_ref, dinv.asDiagonal() * a * d.asDiagonal(),
-                                 dinv.asDiagonal() * b, options.pbh.rank, options.pbh.stability);
+    require_stabilisable();
     throw;
   }
 }

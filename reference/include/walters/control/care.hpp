@@ -113,7 +113,8 @@ struct CareSolution {
 ///         q_not_symmetric_error, not_stabilisable_error (PBH test on the balanced
 ///         \f$(D^{-1}AD, D^{-1}B)\f$, run when the solve fails or \f$(A, Q)\f$ is not
 ///         detectable: a returned \f$K\f$ is verified stabilising, which proves
-///         \f$(A, B)\f$ stabilisable; it takes precedence over every other cause),
+///         \f$(A, B)\f$ stabilisable; it is raised in place of not_detectable_error and of
+///         the solve's own errors),
 ///         not_detectable_error (PBH test on the balanced
 ///         \f$(D^{-1}AD, DQD)\f$, when required),
 ///         imaginary_axis_error (Hamiltonian eigenvalues on the axis), convergence_error (the
