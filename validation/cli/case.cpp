@@ -422,7 +422,9 @@ Case load_case(const std::filesystem::path& file, const std::vector<Override>& o
   }
   // A table where a value is expected (e.g. [flight.speed_m_s]) is a wrong type; a table no
   // key lives in (e.g. an empty [fligth]) is unknown.
-  for (const auto& [name, node] : tables) {
+  for (const auto& table : tables) {
+    const auto& name = table.first;
+    const auto& node = table.second;
     const std::string where = fname + ":" + std::to_string(node->source().begin.line) + ": ";
     if (const Key* key = schema->find(name)) {
       problems.push_back(where + "key '" + name + "' must be " + key->type_name() + ", got a table");
@@ -484,7 +486,7 @@ Case load_case(const std::filesystem::path& file, const std::vector<Override>& o
   }
 
   // Resolve in schema order; report missing required keys.
-  for (const auto& [prefix, list] : inst) c.instances_.emplace_back(prefix, [&] {
+  for (const auto& entry : inst) c.instances_.emplace_back(entry.first, [&list = entry.second] {
     std::vector<std::string> n;
     for (const auto& p : list) n.push_back(p.second);
     return n;

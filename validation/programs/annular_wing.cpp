@@ -70,7 +70,8 @@ std::map<double, Series> read_series(const std::string& file, const std::string&
     s.alpha_deg.push_back(t.number(i, "alpha_deg"));
     s.value.push_back(t.number(i, column));
   }
-  for (auto& [ar, s] : out) {
+  for (auto& entry : out) {
+    Series& s = entry.second;
     std::vector<std::size_t> idx(s.alpha_deg.size());
     for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
     std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return s.alpha_deg[a] < s.alpha_deg[b]; });

@@ -213,7 +213,9 @@ int main(int argc, char** argv) {
         {"S5.2.1/MAd_B", [&](const Derived& d) { return q(d) * d.S * d.l * d.sa / d.B; }},
         {"S5.2.1/MAn_B", [&](const Derived& d) { return h(d) * d.S * d.l * d.l * d.sa / d.B; }},
         {"S5.2.1/Me_B", [&](const Derived& d) { return q(d) * d.S * d.l * rF(d) * sF(d) * d.cs / d.B; }}};
-    for (const auto& [key, formula] : formulas) {
+    for (const auto& entry : formulas) {
+      const auto& key = entry.first;
+      const auto& formula = entry.second;
       const bool coarse_print = key == "S5.2.1/Md_B" || key == "S5.2.1/MAd_B";
       const bool xu = key == "S5.2.1/Xu_m";
       audit.search(

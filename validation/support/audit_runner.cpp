@@ -426,11 +426,13 @@ int main(int argc, char** argv) try {
     by_section[section_of(row.source, item_section)].push_back(r);
     all.push_back(r);
   }
-  for (const auto& [key, r] : records)
+  for (const auto& entry : records) {
+    const auto& key = entry.first;
     if (std::none_of(ledger.begin(), ledger.end(), [&](const auto& row) { return row.key == key; })) {
       std::cerr << "audit: FAIL record " << key << " has no ledger row\n";
       ++problems;
     }
+  }
 
   fs::create_directories(out);
   const ErrataSummary errata_summary = errata_and_rules(all, errata, kinds_file, out, problems);
