@@ -25,9 +25,23 @@ endfunction()
 
 # Optimisation level of the programs that check results but time nothing (unit tests,
 # derivation checks): lower than the library's, since they compile far more code than they
-# run. Only for optimised builds; a Debug build keeps its own flags.
-set(WALTERS_TEST_OPTIMISATION "-O1" CACHE STRING
+# run. Only for optimised builds; a Debug build keeps its own flags. Clang at -O0 compiles
+# the unit tests in about 60% of its -O1 time (GCC: no gain below -O1, so GCC keeps -O1).
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(walters_test_optimisation_default "-O0")
+else()
+  set(walters_test_optimisation_default "-O1")
+endif()
+set(WALTERS_TEST_OPTIMISATION "${walters_test_optimisation_default}" CACHE STRING
     "Optimisation flag for unit tests and derivation checks in optimised builds")
+# The validation programs (the audit) run for about a second in all; -O1 keeps them fast and
+# costs less to compile than the library's -O2. The `walters` command keeps the library's flags.
+set(WALTERS_VALIDATION_OPTIMISATION "-O1" CACHE STRING
+    "Optimisation flag for the validation programs and the audit tools in optimised builds")
+function(walters_set_validation_optimisation target)
+  target_compile_options(${target} PRIVATE
+    $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:${WALTERS_VALIDATION_OPTIMISATION}>)
+endfunction()
 # At -O1, GCC 12 reports -Wmaybe-uninitialized false positives inside Eigen's DenseStorage
 # wherever a comma-initialised matrix ((MatrixXd(2, 2) << ...).finished()) is copied; tests
 # build hundreds of such literals. The library and the validation programs keep the warning.
@@ -74,4 +88,14 @@ int main(int argc, char* argv[]) { return boost::unit_test::unit_test_main(&walt
              COMMAND ${target} --run_test=${stem} --log_level=message --report_level=short)
     set_tests_properties(${prefix}.${stem} PROPERTIES LABELS ${label})
   endforeach()
+endfunction()
+
+# walters_single_threaded_blas_tests(): called at the end of each CMakeLists.txt that adds
+# tests; every test of that directory runs with single-threaded OpenBLAS. The matrices are
+# small and ctest runs tests side by side: OpenBLAS worker threads would only spin-wait.
+function(walters_single_threaded_blas_tests)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  if(tests)
+    set_property(TEST ${tests} APPEND PROPERTY ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+  endif()
 endfunction()

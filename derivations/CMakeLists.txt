@@ -5,3 +5,5 @@
 
 file(GLOB WALTERS_DERIVATION_CHECKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/checks/check_*.cpp")
 walters_add_boost_test_program(derivation_checks derivation derivation ${WALTERS_DERIVATION_CHECKS})
+
+walters_single_threaded_blas_tests()

@@ -104,3 +104,5 @@ add_custom_target(docs
 if(TARGET coverage)
   add_dependencies(docs coverage)
 endif()
+
+walters_single_threaded_blas_tests()

@@ -45,3 +45,5 @@ add_test(NAME package.find_package
           -DSANITIZE=${WALTERS_SANITIZE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
 set_tests_properties(package.find_package PROPERTIES LABELS package)
+
+walters_single_threaded_blas_tests()

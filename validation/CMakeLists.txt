@@ -21,6 +21,7 @@ target_compile_definitions(walters_audit_support PUBLIC
   WALTERS_VALIDATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   WALTERS_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/cases")
 walters_set_warnings(walters_audit_support)
+walters_set_validation_optimisation(walters_audit_support)
 # Eigen, nlohmann-json and the audit session parsed once for every validation program.
 target_precompile_headers(walters_audit_support PRIVATE <Eigen/Dense> <nlohmann/json.hpp>
   "${CMAKE_CURRENT_SOURCE_DIR}/support/audit.hpp" <cmath> <string> <vector> <complex>)
@@ -29,6 +30,7 @@ add_executable(walters_audit_runner support/audit_runner.cpp)
 target_link_libraries(walters_audit_runner PRIVATE walters_audit_support)
 target_precompile_headers(walters_audit_runner REUSE_FROM walters_audit_support)
 walters_set_warnings(walters_audit_runner)
+walters_set_validation_optimisation(walters_audit_runner)
 
 add_subdirectory(cli) # the `walters` command and the case files the programs read
 
@@ -44,8 +46,12 @@ foreach(source IN LISTS WALTERS_VALIDATION_PROGRAMS)
   target_link_libraries(${target} PRIVATE walters_audit_support walters_case)
   target_precompile_headers(${target} REUSE_FROM walters_audit_support)
   walters_set_warnings(${target})
+  walters_set_validation_optimisation(${target})
   # One target per program, so that `ninja audit` runs the programs in parallel.
-  add_custom_target(audit_${name} COMMAND ${target} --out "${WALTERS_AUDIT_DIR}"
+  # Single-threaded OpenBLAS: small matrices, and ninja runs the programs side by side.
+  add_custom_target(audit_${name}
+                    COMMAND ${CMAKE_COMMAND} -E env OPENBLAS_NUM_THREADS=1 $<TARGET_FILE:${target}>
+                            --out "${WALTERS_AUDIT_DIR}"
                     WORKING_DIRECTORY "${PROJECT_BINARY_DIR}" VERBATIM)
   add_dependencies(audit_${name} audit_clean_records ${target})
   list(APPEND audit_steps audit_${name})
@@ -71,6 +77,7 @@ add_executable(walters_coverage support/coverage.cpp)
 target_link_libraries(walters_coverage PRIVATE walters_audit_support)
 target_compile_definitions(walters_coverage PRIVATE WALTERS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 walters_set_warnings(walters_coverage)
+walters_set_validation_optimisation(walters_coverage)
 add_custom_target(coverage
   COMMAND walters_coverage --out "${WALTERS_AUDIT_DIR}"
   COMMENT "Thesis coverage" VERBATIM USES_TERMINAL)
@@ -88,3 +95,5 @@ foreach(case_expect IN ITEMS ok:pass r4-marked:pass r1:R1 r2:R2 r3:R3 r4:R4 r5:R
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/rules/run_case.cmake)
   set_tests_properties(validation.rules.${case} PROPERTIES LABELS validation)
 endforeach()
+
+walters_single_threaded_blas_tests()

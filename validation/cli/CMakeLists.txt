@@ -117,3 +117,5 @@ if(WALTERS_BUILD_TESTS)
   walters_cli_test(good.sweep 0 "wrote" CASE ${towed} ARGS "--set|spring.k_N_m=1000,2000,4000" WRITES)
   walters_cli_test(good.help 0 "spring.k_N_m" MODE help ARGS towed)
 endif()
+
+walters_single_threaded_blas_tests()
