@@ -21,10 +21,11 @@ include(cmake/WaltersHelpers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-# LAPACK kernels (dgees, dgeev, dgesdd, dtrsyl, ...) through LAPACKE; on Debian the
-# pkg-config file also brings the optimised LAPACK/BLAS (OpenBLAS) it resolves to.
+# LAPACK kernels (dgees, dgeev, dgesdd, dtrsyl, ...) through LAPACKE, and LAPACK itself for
+# the one auxiliary routine LAPACKE does not wrap (dlahqr); on Debian the lapack pkg-config
+# file resolves to the optimised LAPACK/BLAS (OpenBLAS).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke lapack)
 
 add_subdirectory(reference)
 

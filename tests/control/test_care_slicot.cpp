@@ -75,9 +75,13 @@ Problem random_problem(int n, int m, unsigned seed) {
 BOOST_AUTO_TEST_CASE(care_agrees_with_sb02md) {
   // Both solvers are backward stable; their solutions may differ by about kappa(CARE) eps.
   // For these well-conditioned problems 1e-10 relative is a wide margin that still catches
-  // any wrong sign, transpose or ordering (which give O(1) differences).
+  // any wrong sign, transpose or ordering (which give O(1) differences). n = 40 and 50 have
+  // 2n in 75..150, where solve_care's Schur step takes the double-shift QR (dlahqr) instead of
+  // dgees's multishift QR (reference/src/linalg/lapack.cpp); SB02MD uses dgees throughout.
+  // (From n = 60 this family's conditioning puts the two solutions 1e-10..5e-10 apart with
+  // either QR variant, both residuals at rounding level.)
   int cases = 0;
-  for (int n : {1, 2, 4, 6, 10, 20, 50}) {
+  for (int n : {1, 2, 4, 6, 10, 20, 40, 50}) {
     for (unsigned seed = 1; seed <= 3; ++seed) {
       const Problem p = random_problem(n, n > 6 ? 4 : 2, 100u * static_cast<unsigned>(n) + seed);
       const MatrixXd g = p.B * p.R.llt().solve(p.B.transpose());
@@ -85,11 +89,11 @@ BOOST_AUTO_TEST_CASE(care_agrees_with_sb02md) {
       const MatrixXd x = slicot_care(p.A, g, p.Q, info);
       BOOST_TEST_REQUIRE(info == 0);
       const auto sol = ctl::solve_care(p.A, p.B, p.Q, p.R);
-      BOOST_TEST((sol.K - x).norm() <= 1e-10 * x.norm(), "n = " << n << ", seed " << seed);
+      BOOST_TEST((sol.K - x).norm() <= 1e-10 * x.norm(), "n = " << n << ", seed " << seed << ": " << (sol.K - x).norm() / x.norm() << " residual " << sol.relative_residual);
       ++cases;
     }
   }
-  BOOST_TEST(cases == 21);
+  BOOST_TEST(cases == 24);
 }
 
 BOOST_AUTO_TEST_CASE(lyapunov_agrees_with_sb03md) {

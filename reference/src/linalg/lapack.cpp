@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -189,11 +190,94 @@ Eigen::Index rank(const Eigen::MatrixXd& a, double tol) {
 
 namespace {
 
+// LAPACK's double-shift QR sweep on the Hessenberg rows/columns ilo..ihi (Fortran interface;
+// LAPACKE has no wrapper for this auxiliary routine).
+extern "C" void dlahqr_(const lapack_logical* wantt, const lapack_logical* wantz,
+                        const lapack_int* n, const lapack_int* ilo, const lapack_int* ihi,
+                        double* h, const lapack_int* ldh, double* wr, double* wi,
+                        const lapack_int* iloz, const lapack_int* ihiz, double* z,
+                        const lapack_int* ldz, lapack_int* info);
+
+// The steps of dgees (permutation balancing, Hessenberg reduction, QR iteration, dtrsen, back
+// permutation) with the double-shift QR dlahqr in place of dhseqr. dhseqr itself uses dlahqr
+// below order 75 (its crossover NMIN) and the multishift QR with aggressive early deflation
+// above; for the 2n x 2n Hamiltonians of solve_care() at n = 38..75 the double-shift sweep is
+// the faster (about 10% of the Schur step at n = 50, tests/benchmarks/bench_care.cpp). Empty
+// when dgees should run instead: a matrix its norm scaling would touch, dlahqr not converging,
+// or a reordering dtrsen refuses (dgees then reports it). The selection check after the
+// reordering follows dgees: a selected eigenvalue (or conjugate pair) behind an unselected one
+// sets `perturbed` (dgees's info = n + 2).
+std::optional<RealSchur> real_schur_double_shift(const Eigen::MatrixXd& m, SchurSelect select,
+                                                 bool& perturbed) {
+  const lapack_int n = as_int(m.rows());
+  const double amax = m.cwiseAbs().maxCoeff();
+  const double small = std::sqrt(std::numeric_limits<double>::min()) /
+                       std::numeric_limits<double>::epsilon();
+  if (!(amax >= small && amax <= 1.0 / small)) return std::nullopt;
+  RealSchur out{Eigen::MatrixXd(), m, Eigen::VectorXcd(n), 0};
+  Eigen::MatrixXd& t = out.T;
+  Eigen::VectorXd scale(n), tau(std::max<lapack_int>(1, n - 1)), wr(n), wi(n);
+  lapack_int ilo = 1, ihi = n;
+  if (LAPACKE_dgebal(LAPACK_COL_MAJOR, 'P', n, t.data(), n, &ilo, &ihi, scale.data()) != 0 ||
+      LAPACKE_dgehrd(LAPACK_COL_MAJOR, n, ilo, ihi, t.data(), n, tau.data()) != 0)
+    return std::nullopt;
+  out.U = t;
+  if (LAPACKE_dorghr(LAPACK_COL_MAJOR, n, ilo, ihi, out.U.data(), n, tau.data()) != 0)
+    return std::nullopt;
+  const lapack_logical yes = 1;
+  const lapack_int one = 1;
+  lapack_int info = 0;
+  dlahqr_(&yes, &yes, &n, &ilo, &ihi, t.data(), &n, wr.data(), wi.data(), &one, &n,
+          out.U.data(), &n, &info);
+  if (info != 0) return std::nullopt;
+  for (lapack_int i = 0; i < n; ++i) // rows isolated by the permutation: already triangular
+    if (i < ilo - 1 || i >= ihi) wr(i) = t(i, i), wi(i) = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 2; i < n; ++i) t(i, j) = 0.0;
+  const auto selected = [&](Eigen::Index i) {
+    return select == SchurSelect::open_left ? wr(i) < 0.0 : std::hypot(wr(i), wi(i)) < 1.0;
+  };
+  perturbed = false;
+  if (select != SchurSelect::none) {
+    std::vector<lapack_logical> chosen(static_cast<std::size_t>(n));
+    for (lapack_int i = 0; i < n; ++i) chosen[static_cast<std::size_t>(i)] = selected(i);
+    lapack_int m_sel = 0;
+    double s = 0.0, sep = 0.0;
+    // The _work entry point with explicit buffers: dtrsen stores its workspace size in IWORK(1)
+    // even for job = 'N', for which LAPACKE_dtrsen passes no IWORK.
+    std::vector<double> work(static_cast<std::size_t>(n));
+    lapack_int iwork = 0;
+    if (LAPACKE_dtrsen_work(LAPACK_COL_MAJOR, 'N', 'V', chosen.data(), n, t.data(), n,
+                            out.U.data(), n, wr.data(), wi.data(), &m_sel, &s, &sep, work.data(),
+                            n, &iwork, 1) != 0)
+      return std::nullopt;
+    bool behind_unselected = false;
+    for (lapack_int i = 0; i < n;) {
+      const lapack_int width = (wi(i) != 0.0 && i + 1 < n) ? 2 : 1;
+      const bool sel = selected(i) || (width == 2 && selected(i + 1));
+      if (sel) {
+        out.selected += width;
+        if (behind_unselected) perturbed = true;
+      } else {
+        behind_unselected = true;
+      }
+      i += width;
+    }
+  }
+  if (LAPACKE_dgebak(LAPACK_COL_MAJOR, 'P', 'R', n, ilo, ihi, scale.data(), n, out.U.data(), n) != 0)
+    return std::nullopt;
+  for (lapack_int i = 0; i < n; ++i) out.values(i) = {wr(i), wi(i)};
+  return out;
+}
+
 // dgees on t (overwritten by T). With allow_perturbed, info = n + 2 sets `perturbed` instead of
 // throwing.
 RealSchur real_schur(Eigen::MatrixXd&& t, SchurSelect select, bool allow_perturbed,
                      bool& perturbed) {
   const lapack_int n = as_int(t.rows());
+  if (allow_perturbed && select != SchurSelect::none && n >= 75 && n <= 150)
+    if (std::optional<RealSchur> fast = real_schur_double_shift(t, select, perturbed))
+      return std::move(*fast);
   RealSchur out{Eigen::MatrixXd(n, n), std::move(t), Eigen::VectorXcd(n), 0};
   Eigen::VectorXd wr(n), wi(n);
   lapack_int sdim = 0;

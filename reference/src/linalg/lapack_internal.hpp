@@ -9,7 +9,9 @@ namespace walters::linalg::detail {
 /// callers that can handle LAPACK's info = n + 2 themselves: instead of the exception,
 /// `perturbed` is then set and U, T hold the real Schur form LAPACK returned (reordered as far
 /// as it went; its leading block need not be exactly the selected eigenvalues). Otherwise the
-/// same results and exceptions as ordered_real_schur().
+/// same results and exceptions as ordered_real_schur(). For 75 <= n <= 150 with a selection it
+/// first tries dgees's steps with the double-shift QR (dlahqr) in place of dhseqr's multishift
+/// QR, which is faster at these orders; dgees runs when that does not succeed.
 [[nodiscard]] RealSchur ordered_real_schur_in_place(Eigen::MatrixXd&& m, SchurSelect select,
                                                     bool& perturbed);
 
