@@ -76,14 +76,28 @@ endif()
 
 configure_file(Doxyfile.in "${WALTERS_DOCS_OUT}/Doxyfile" @ONLY)
 set(html "${WALTERS_DOCS_OUT}/html")
+# The accuracy figures of derivations/lqr.md: the CARE accuracy tests record what they reach
+# (tests/support/measurements.hpp) into measurements.tsv, which scripts/docs-pages reads.
+set(measurements "${WALTERS_DOCS_GENERATED}/measurements.tsv")
+set(measure "")
+if(TARGET unit_control)
+  set(measure
+      COMMAND ${CMAKE_COMMAND} -E make_directory "${WALTERS_DOCS_GENERATED}"
+      COMMAND ${CMAKE_COMMAND} -E rm -f "${measurements}"
+      COMMAND ${CMAKE_COMMAND} -E env "WALTERS_MEASUREMENTS=${measurements}" OPENBLAS_NUM_THREADS=1
+              $<TARGET_FILE:unit_control> --run_test=test_care,test_care_hard,test_care_properties
+              --log_level=nothing --report_level=no)
+endif()
 set(render_check "")
 if(WALTERS_DOCS_RENDER_CHECK)
   set(render_check COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-docs-render"
                            "${html}" --chromium "${WALTERS_CHROMIUM}")
 endif()
 add_custom_target(docs
+  ${measure}
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/docs-pages" pages
           --source "${PROJECT_SOURCE_DIR}" --audit "${WALTERS_AUDIT_DIR}" --out "${WALTERS_DOCS_GENERATED}"
+          --measurements "${measurements}"
   # An older build tree may hold html/mathjax as a symlink into the system: remove the link only.
   COMMAND ${CMAKE_COMMAND} -E rm -rf "${html}/mathjax"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${html}/mathjax"
@@ -103,6 +117,9 @@ add_custom_target(docs
   VERBATIM)
 if(TARGET coverage)
   add_dependencies(docs coverage)
+endif()
+if(TARGET unit_control)
+  add_dependencies(docs unit_control)
 endif()
 
 walters_single_threaded_blas_tests()

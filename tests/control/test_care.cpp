@@ -5,6 +5,8 @@
 #include "walters/control/errors.hpp"
 #include "walters/linalg/lapack.hpp"
 
+#include "measurements.hpp"
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -39,7 +41,8 @@ BOOST_AUTO_TEST_CASE(scalar_care_matches_closed_form) {
   // Scalar CARE 2ak + q - k^2 b^2/r = 0; stabilising root k = r(a + d)/b^2 = q/(d - a) with
   // d = sqrt(a^2 + b^2 q/r) (analytic; the second form avoids cancellation for a < 0),
   // closed-loop pole -d.
-  double worst = 0.0;
+  double worst = 0.0, worst_res = 0.0;
+  int cases = 0;
   for (double a : {-3.0, -0.1, 0.0, 0.5, 2.0, 40.0})
     for (double b : {0.3, 1.0, 7.0})
       for (double q : {0.01, 1.0, 100.0})
@@ -51,8 +54,13 @@ BOOST_AUTO_TEST_CASE(scalar_care_matches_closed_form) {
           BOOST_TEST(sol.K(0, 0) == k, tt::tolerance(8 * eps));
           BOOST_TEST(sol.closed_loop_poles(0).real() == -disc, tt::tolerance(16 * eps));
           BOOST_TEST(sol.relative_residual <= 4 * eps);
+          worst_res = std::max(worst_res, sol.relative_residual);
+          ++cases;
         }
   BOOST_TEST_MESSAGE("scalar CARE: worst relative error of K " << worst);
+  walters::test::record_measurement("care/scalar/cases", cases);
+  walters::test::record_measurement("care/scalar/max_error", worst);
+  walters::test::record_measurement("care/scalar/max_residual", worst_res);
 }
 
 BOOST_AUTO_TEST_CASE(double_integrator_matches_closed_form) {
@@ -61,7 +69,7 @@ BOOST_AUTO_TEST_CASE(double_integrator_matches_closed_form) {
   MatrixXd a(2, 2), b(2, 1);
   a << 0, 1, 0, 0;
   b << 0, 1;
-  double worst = 0.0;
+  double worst = 0.0, worst_res = 0.0;
   for (double q1 : {1.0, 1e-4, 1e4})
     for (double q2 : {0.0, 1.0, 3.0})
       for (double r : {1.0, 1e-3, 1e3}) {
@@ -78,8 +86,11 @@ BOOST_AUTO_TEST_CASE(double_integrator_matches_closed_form) {
         BOOST_TEST(sol.K(1, 0) == k12, tt::tolerance(256 * eps));
         BOOST_TEST(sol.K(1, 1) == k22, tt::tolerance(256 * eps));
         BOOST_TEST(sol.relative_residual <= 8 * eps);
+        worst_res = std::max(worst_res, sol.relative_residual);
       }
   BOOST_TEST_MESSAGE("double integrator: worst entrywise relative error of K " << worst);
+  walters::test::record_measurement("care/double_integrator/max_error", worst);
+  walters::test::record_measurement("care/double_integrator/max_residual", worst_res);
 }
 
 BOOST_AUTO_TEST_CASE(every_failure_condition_has_its_own_type) {

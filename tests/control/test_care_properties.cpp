@@ -11,6 +11,8 @@
 
 #include "walters/linalg/lapack.hpp"
 
+#include "measurements.hpp"
+
 #include <limits>
 #include <random>
 
@@ -34,7 +36,7 @@ MatrixXd bass_gain(const MatrixXd& a, const MatrixXd& b) {
 BOOST_AUTO_TEST_CASE(random_systems_satisfy_the_properties_and_agree_across_methods) {
   std::mt19937 gen(20261214);
   double worst_res = 0.0, worst_sign = 0.0, worst_nk = 0.0, worst_sign_res = 0.0;
-  int cases = 0, bass_failed = 0;
+  int cases = 0, bass_failed = 0, max_n = 0;
   double worst_kappa = 0.0, worst_sign_ratio = 0.0, worst_nk_ratio = 0.0;
   constexpr double eps = std::numeric_limits<double>::epsilon();
   for (int n : {1, 2, 3, 5, 8, 13, 20})
@@ -44,6 +46,7 @@ BOOST_AUTO_TEST_CASE(random_systems_satisfy_the_properties_and_agree_across_meth
         const auto p = care_test::random_problem(gen, n, m);
         const auto sol = ctl::solve_care(p.A, p.B, p.Q, p.R);
         ++cases;
+        max_n = std::max(max_n, n);
         const double kn = sol.K.norm();
         // K symmetric (exactly, by construction) and positive semidefinite.
         BOOST_TEST((sol.K - sol.K.transpose()).norm() == 0.0);
@@ -92,6 +95,12 @@ BOOST_AUTO_TEST_CASE(random_systems_satisfy_the_properties_and_agree_across_meth
                            << "; largest kappa " << worst_kappa << "; difference / (kappa eps) <= "
                            << worst_sign_ratio << " (sign), " << worst_nk_ratio << " (Newton-Kleinman)");
   BOOST_TEST(bass_failed <= cases / 4);
+  walters::test::record_measurement("care_random/cases", cases);
+  walters::test::record_measurement("care_random/max_n", max_n);
+  walters::test::record_measurement("care_random/max_residual", worst_res);
+  walters::test::record_measurement("care_random/max_kappa", worst_kappa);
+  walters::test::record_measurement("care_random/max_sign_ratio", worst_sign_ratio);
+  walters::test::record_measurement("care_random/max_nk_ratio", worst_nk_ratio);
 }
 
 BOOST_AUTO_TEST_CASE(optimal_gain_beats_perturbed_gains) {
