@@ -34,6 +34,7 @@ walters_set_validation_optimisation(walters_audit_runner)
 
 add_subdirectory(cli) # the `walters` command and the case files the programs read
 
+find_program(WALTERS_ENV env REQUIRED)
 file(GLOB WALTERS_VALIDATION_PROGRAMS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/programs/*.cpp")
 set(audit_steps "")
 add_custom_target(audit_clean_records
@@ -48,9 +49,10 @@ foreach(source IN LISTS WALTERS_VALIDATION_PROGRAMS)
   walters_set_warnings(${target})
   walters_set_validation_optimisation(${target})
   # One target per program, so that `ninja audit` runs the programs in parallel.
-  # Single-threaded OpenBLAS: small matrices, and ninja runs the programs side by side.
+  # Single-threaded OpenBLAS: small matrices, and ninja runs the programs side by side
+  # (coreutils env: `cmake -E env` would cost 30 ms of CPU per program).
   add_custom_target(audit_${name}
-                    COMMAND ${CMAKE_COMMAND} -E env OPENBLAS_NUM_THREADS=1 $<TARGET_FILE:${target}>
+                    COMMAND ${WALTERS_ENV} OPENBLAS_NUM_THREADS=1 $<TARGET_FILE:${target}>
                             --out "${WALTERS_AUDIT_DIR}"
                     WORKING_DIRECTORY "${PROJECT_BINARY_DIR}" VERBATIM)
   add_dependencies(audit_${name} audit_clean_records ${target})
