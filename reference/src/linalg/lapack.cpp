@@ -234,9 +234,8 @@ std::optional<RealSchur> real_schur_double_shift(const Eigen::MatrixXd& m, Schur
     if (i < ilo - 1 || i >= ihi) wr(i) = t(i, i), wi(i) = 0.0;
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::Index i = j + 2; i < n; ++i) t(i, j) = 0.0;
-  const auto selected = [&](Eigen::Index i) {
-    return select == SchurSelect::open_left ? wr(i) < 0.0 : std::hypot(wr(i), wi(i)) < 1.0;
-  };
+  const LAPACK_D_SELECT2 fn = select == SchurSelect::open_left ? select_open_left : select_inside_unit;
+  const auto selected = [&](Eigen::Index i) { return fn(&wr(i), &wi(i)) != 0; };
   perturbed = false;
   if (select != SchurSelect::none) {
     std::vector<lapack_logical> chosen(static_cast<std::size_t>(n));
