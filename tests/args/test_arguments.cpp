@@ -1,4 +1,4 @@
-// Issue 11, the argument-check battery: (1) table-driven bad-input probes per namespace, each
+// The argument-check battery: (1) table-driven bad-input probes per namespace, each
 // asserting the exception type and that its message names the thesis reference and the input;
 // (2) a completeness test that parses the public headers and fails for a declared function
 // with parameters that has no probe or no fuzz case; (3) a seeded fuzz of every public

@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
     audit.tried("S5.1.2/APVS/integral", "Eq. (5.4) as printed (cos^2), integrated over psi", -val);
   }
 
-  // ---- systematic reading search of the integrals (issue 13) -------------------------------------
+  // ---- systematic reading search of the integrals -------------------------------------
   // Inputs as stated in Section 5.1.2 and Table 5.1, with the precision at which they are printed.
   {
     using walters::audit::SearchInput;
@@ -250,7 +250,7 @@ int main(int argc, char** argv) {
                   " (threshold chosen here: 10 %). With the thesis's printed moment and printed slope " +
                   num(c.table_5_2_printed_slope, 3) + ": " + num(ratio_printed, 3) + ". Per degree of FVS incidence: " +
                   num(ratio / 3.0, 3));
-      // Impact (issue 13): the conclusion "small enough to ignore" with the thesis's printed
+      // Impact: the conclusion "small enough to ignore" with the thesis's printed
       // slopes and moments against the corrected ones, and with the station at 102 ft.
       audit.impact({"E-T5.1-CLA-SWAP", "S5.1.2/claim/small/" + c.name,
                     "downwash moment / surface moment, " + c.name, ratio_printed, ratio,

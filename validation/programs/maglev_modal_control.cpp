@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
                 mg::solve_pitch_bending(b, ba, 0, k, 0, 1.0).delta_ddot * b,
                 f, "with (3.90) as printed, M_S = k delta gives B delta'' = +4/3 k delta: the spring would be destabilising; "
                    "with theta'' - delta'' it gives -4 k delta (restoring)");
-    // Impact (issue 13): the thesis's results use the printed (3.91), which is right for the
+    // Impact: the thesis's results use the printed (3.91), which is right for the
     // corrected (3.90), so no printed result moves; the as-printed (3.90) only flips the spring.
     audit.impact({"E-MAGLEV-390-SIGN", "Eq3.90/spring-restoring-as-printed", "B delta'' per unit delta from M_S = k delta",
                   mg::solve_pitch_bending(b, ba, 0, k, 0, 1.0).delta_ddot * b,
@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
                 "walters::maglev::aft_magnetic_moment",
                 "printed sum n = n_L/2..n_L with share mg/((n_L/2) cos theta_c) gives dM_M_aft/d delta = " + fmt(s_pr) +
                     " lbf ft/rad, twice the aft coils' own " + fmt(s_ok) + " (ratio shown); equal at the nominal gap only");
-    // Lateral set (3.79)-(3.81), (3.83), (3.85), (3.87) (issue 13): unaffected by bending, and
+    // Lateral set (3.79)-(3.81), (3.83), (3.85), (3.87): unaffected by bending, and
     // decoupled from the longitudinal set at zero roll, yaw and side motion (central differences).
     {
       using Field = double mg::MaglevState::*;

@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
     const std::string kk2 = "S3.2.1/flap/trap/k2";
     audit.compare(kk2, k2_thesis, "walters::aero::flap_taper_parameter", "k2 = lambda - 1 = 8.5/10.2 - 1, the thesis's definition");
     audit.explain(kk2, "E-WINGS-FLAP-EXAMPLE", "decimal point shifted: 10 (lambda - 1)", 10.0 * k2_thesis);
-    // Other forms equal to -5/3 at lambda = 5/6 (issue 13): the explanation is not unique.
+    // Other forms equal to -5/3 at lambda = 5/6: the explanation is not unique.
     audit.tried(kk2, "-2 lambda (equal to 10 (lambda - 1) because lambda = 5/6)", -2.0 * lam);
     audit.tried(kk2, "printed k1 - 2 = 1/3 - 2", 1.0 / 3.0 - 2.0);
     audit.tried(kk2, "1 - 1/lambda", 1.0 - 1.0 / lam);
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
     audit.tried("S3.2.1/flap/trap/I2", "printed closed form at k1 = 2/10.2, k2 = lambda - 1",
                 aero::flap_integrals_as_printed(k1, k2_thesis).i2);
 
-    // Systematic search of I_1, I_2 (issue 13): k1 = c_f/c_r, k2 = 1 - c_t/c_r (derived; a
+    // Systematic search of I_1, I_2: k1 = c_f/c_r, k2 = 1 - c_t/c_r (derived; a
     // reading of k1 or k2 is used as given; the thesis prints them to three decimals).
     {
       const std::vector<double> base{cf, cr, ct, k1, k2_correct};

@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
             "q S_w C_La alpha (l_w x share of alpha_p or alpha_ya + l_wr x share of alpha_ro)",
             sim_moment_candidates);
     if (n == 2) {
-      // Systematic search (issue 13): moment = F_p l_w + F_r l_wr with the pitch-share force
+      // Systematic search: moment = F_p l_w + F_r l_wr with the pitch-share force
       // F_p = k/4 (printed 106.4 lb) and the roll-share force F_r = k/2 (printed 212 lb),
       // k = q S_w C_La alpha; a reading of F_p or F_r is used as given.
       const double kq = 0.5 * sim.density * sim.speed * sim.speed * sim.area * sim.lift_slope * alpha;
@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
       const double ratio = std::abs(lumped.moment) / std::abs(real.moment);
       if (ratio > worst_moment) { worst_moment = ratio; worst_moment_surface = n; }
     }
-    // Impact (issue 13): the same two claims with Table 5.1 as printed (exchanged slopes,
+    // Impact: the same two claims with Table 5.1 as printed (exchanged slopes,
     // E-T5.1-CLA-SWAP; the FVS area from the rounded AR, E-T5.1-FVS-AREA).
     double worst_force_p = 0.0, worst_moment_p = 0.0;
     for (int n : {1, 2, 3, 4, 6}) {

@@ -279,7 +279,7 @@ int main(int argc, char** argv) {
              fmt(c.flex_spread_db) + " dB (as-printed model " + fmt(cp.flex_spread_db) + " dB, relative-wind gust " +
              fmt(cr.flex_spread_db) + " dB, Eq. (3.60) polar " + fmt(cq.flex_spread_db) + " dB); largest over the grid " + fmt(worst_spread) + " dB.");
 
-  // --- Impact (issue 13): the control claims from the printed model against the corrected one,
+  // --- Impact: the control claims from the printed model against the corrected one,
   // and, for the one root erratum of the derivatives that can be isolated, from the derivatives
   // computed with the rounded S = 0.42 m^2 (E-TOWED-S-ROUNDED) against the exact S = 0.416.
   {

@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
   audit.tried("S5.2.1/Me_B", "control slope replaced by the ring slope of Eq. (3.59) at A_F",
               a.d.M_eta / a.control_slope * lifting_line_lift_curve_slope(a.A_F) / B);
 
-  // --- Systematic reading search of the rows not reproduced (issue 13) ------------------
+  // --- Systematic reading search of the rows not reproduced ------------------
   // Each row recomputed by its Section 3.3.1 formula from named inputs; a derived input (S, S_F,
   // the aspect ratios, C_Lv, C_Dv, the ring and flap slopes) replaced by a reading is used as
   // given, otherwise it is recomputed from the primaries. Decimals: as printed in Section 5.2.1.
