@@ -88,6 +88,15 @@ if(TARGET unit_control)
               $<TARGET_FILE:unit_control> --run_test=test_care,test_care_hard,test_care_properties
               --log_level=nothing --report_level=no)
 endif()
+# The worked examples of the derivation pages (tests/examples): their printed output goes on the
+# pages (@example-output:NAME@).
+set(example_outputs "${WALTERS_DOCS_GENERATED}/examples")
+set(run_examples "")
+if(TARGET walters_examples)
+  set(run_examples
+      COMMAND ${CMAKE_COMMAND} -E rm -rf "${example_outputs}"
+      COMMAND ${CMAKE_COMMAND} -E env OPENBLAS_NUM_THREADS=1 $<TARGET_FILE:walters_examples> --all "${example_outputs}")
+endif()
 set(render_check "")
 if(WALTERS_DOCS_RENDER_CHECK)
   set(render_check COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/check-docs-render"
@@ -95,9 +104,10 @@ if(WALTERS_DOCS_RENDER_CHECK)
 endif()
 add_custom_target(docs
   ${measure}
+  ${run_examples}
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/docs-pages" pages
           --source "${PROJECT_SOURCE_DIR}" --audit "${WALTERS_AUDIT_DIR}" --out "${WALTERS_DOCS_GENERATED}"
-          --measurements "${measurements}"
+          --measurements "${measurements}" --examples "${example_outputs}"
   # An older build tree may hold html/mathjax as a symlink into the system: remove the link only.
   COMMAND ${CMAKE_COMMAND} -E rm -rf "${html}/mathjax"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${html}/mathjax"
@@ -120,6 +130,9 @@ if(TARGET coverage)
 endif()
 if(TARGET unit_control)
   add_dependencies(docs unit_control)
+endif()
+if(TARGET walters_examples)
+  add_dependencies(docs walters_examples)
 endif()
 
 walters_single_threaded_blas_tests()

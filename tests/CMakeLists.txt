@@ -46,4 +46,6 @@ add_test(NAME package.find_package
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
 set_tests_properties(package.find_package PROPERTIES LABELS package)
 
+add_subdirectory(examples)
+
 walters_single_threaded_blas_tests()
