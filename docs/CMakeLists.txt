@@ -69,9 +69,12 @@ file(WRITE "${WALTERS_DOCS_GENERATED}/examples.dox" "${examples}")
 # The CARE benchmark page (scripts/benchmark-care overwrites this placeholder with a measurement).
 if(NOT EXISTS "${WALTERS_DOCS_GENERATED}/benchmark_care.md")
   file(WRITE "${WALTERS_DOCS_GENERATED}/benchmark_care.md"
-    "# CARE speed against SciPy {#benchmark_care}\n\nNot measured in this build: run "
-    "`scripts/benchmark-care --build <optimised build> --out ${WALTERS_DOCS_GENERATED}/benchmark_care.md` "
-    "(needs the benchmarks and python3-scipy), then rebuild the docs.\n")
+    "# CARE speed against SciPy {#benchmark_care}\n\nThis page holds the measurement of "
+    "`scripts/benchmark-care`, which times walters::control::solve_care() against SciPy's "
+    "`solve_continuous_are` on the same matrices. CI writes it before building the docs; in "
+    "another build, configure with `-DWALTERS_BUILD_BENCHMARKS=ON`, build, and run "
+    "`scripts/benchmark-care --build <build folder> --out <build folder>/docs/generated/benchmark_care.md` "
+    "(needs python3-scipy) before the docs target.\n")
 endif()
 
 configure_file(Doxyfile.in "${WALTERS_DOCS_OUT}/Doxyfile" @ONLY)
