@@ -84,7 +84,7 @@ struct ThinSvd {
   Eigen::MatrixXd V; ///< \f$n\times k\f$, orthonormal columns.
 };
 
-/// Thin SVD (`dgesdd`, `jobz = 'S'`); non-empty, finite A. \throws walters::domain_error,
+/// Thin SVD (`dgesdd` with job option jobz = S); non-empty, finite A. \throws walters::domain_error,
 /// lapack_error.
 [[nodiscard]] ThinSvd thin_svd(const Eigen::MatrixXd& a);
 
@@ -112,7 +112,7 @@ struct RealSchur {
 
 /// Which eigenvalues ordered_real_schur() moves to the leading block.
 enum class SchurSelect {
-  none,          ///< No reordering (`dgees` with `sort = 'N'`).
+  none,          ///< No reordering (`dgees` with the option sort = N).
   open_left,     ///< \f$\operatorname{Re}\lambda < 0\f$ (the stable subspace of a CARE).
   inside_unit,   ///< \f$|\lambda| < 1\f$.
 };
