@@ -86,7 +86,7 @@ add_custom_target(coverage
 add_dependencies(coverage walters_coverage audit)
 
 # The runner's verdict rules can fail: one case per rule (validation/rules/README.md).
-foreach(case_expect IN ITEMS ok:pass r4-marked:pass r1:R1 r2:R2 r3:R3 r4:R4 r5:R5)
+foreach(case_expect IN ITEMS ok:pass r4-marked:pass r1:R1 r2:R2 r3:R3 r4:R4 r5:R5 r6:R6)
   string(REPLACE ":" ";" pair "${case_expect}")
   list(GET pair 0 case)
   list(GET pair 1 expect)

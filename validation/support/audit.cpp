@@ -98,6 +98,7 @@ nlohmann::ordered_json to_json(const Record& r) {
     j["search"] = {{"tried", r.search->tried}, {"near", r.search->near}, {"hits", r.search->hits}};
   else
     j["search"] = nullptr;
+  j["basis"] = r.basis.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.basis);
   return j;
 }
 
@@ -277,6 +278,18 @@ Record& Session::claim(const std::string& key, bool holds, std::optional<double>
   r.verdict = holds ? "claim-holds" : "claim-fails";
   r.function = function;
   r.note = note;
+  return r;
+}
+
+Record& Session::finding(const std::string& key, bool holds, std::optional<double> computed,
+                         const std::string& function, const std::string& note, const std::string& basis) {
+  if (basis.empty()) throw std::logic_error(key + ": a finding needs a basis (what is tested and why)");
+  Record& r = fresh(key);
+  r.computed = computed;
+  r.verdict = holds ? "finding-holds" : "finding-fails";
+  r.function = function;
+  r.note = note;
+  r.basis = basis;
   return r;
 }
 

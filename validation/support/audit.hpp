@@ -33,9 +33,15 @@ struct LedgerRow {
 
 /// The verdicts of the audit.json contract.
 inline const std::vector<std::string>& verdicts() {
-  static const std::vector<std::string> v{"reproduced", "erratum",     "not-reproduced",
-                                          "claim-holds", "claim-fails", "unstated-input"};
+  static const std::vector<std::string> v{"reproduced",    "erratum",      "not-reproduced",
+                                          "claim-holds",   "claim-fails",  "unstated-input",
+                                          "finding-holds", "finding-fails"};
   return v;
+}
+
+/// Is `verdict` a finding (a check of something the thesis does not state)?
+inline bool is_finding(const std::string& verdict) {
+  return verdict == "finding-holds" || verdict == "finding-fails";
 }
 
 /// An alternative reading of a printed value (a suspected typo, a swapped entry, another input).
@@ -78,6 +84,8 @@ struct Record {
   std::string note;
   std::vector<Variant> variants;
   std::optional<SearchSummary> search;
+  /// Findings only: what the project tests and why (the thesis does not state it).
+  std::string basis;
 };
 
 nlohmann::ordered_json to_json(const Record& record);
@@ -151,6 +159,12 @@ public:
   /// A qualitative claim checked with a number: `claim-holds` or `claim-fails`.
   Record& claim(const std::string& key, bool holds, std::optional<double> computed,
                 const std::string& function, const std::string& note);
+
+  /// A check of something the thesis does not state (the project's own finding):
+  /// `finding-holds` or `finding-fails`. `basis` says what is tested and why; it must not be
+  /// empty. A finding is never counted among the thesis's failures.
+  Record& finding(const std::string& key, bool holds, std::optional<double> computed,
+                  const std::string& function, const std::string& note, const std::string& basis);
 
   /// A value that depends on an input the thesis does not state; `note` says what was chosen.
   Record& unstated(const std::string& key, std::optional<double> computed,

@@ -13,6 +13,7 @@
 //      `unique = no` in validation/errata.tsv;
 //   R5 every erratum of docs/errata.md has exactly one row in validation/errata.tsv with a known
 //      kind, inherited ids that exist and a smallest reading.
+//   R6 a finding (finding-holds / finding-fails) has a basis: what the project tests and why.
 // It also writes <out>/errata.json (one object per erratum id, see docs/audit-format.md) and
 // the errata graph <out>/figures/errata.dot (rendered to errata.svg when Graphviz is installed).
 
@@ -172,6 +173,11 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     const std::string key = r.at("key").get<std::string>(), verdict = r.at("verdict").get<std::string>();
     std::size_t accepted = 0;
     for (const auto& v : r.at("variants")) accepted += matching_accepted(v) ? 1 : 0;
+    if (walters::audit::is_finding(verdict) &&
+        (!r.contains("basis") || !r.at("basis").is_string() || r.at("basis").get<std::string>().empty())) {
+      std::cerr << "audit: FAIL R6 " << key << ": a finding without a basis\n";
+      ++problems;
+    }
     if (verdict == "not-reproduced") {
       for (const auto& v : r.at("variants"))
         if (matching_accepted(v)) {
@@ -359,6 +365,67 @@ std::string cell(const json& v, int digits) {
   return out;
 }
 
+std::string verdict_of(const json& r) { return r.at("verdict").is_string() ? r.at("verdict").get<std::string>() : "missing"; }
+
+// The headline counts: the thesis's rows by verdict and by whether an erratum explains them,
+// then the findings apart (never counted among the thesis's failures).
+std::string verdict_counts(const json& all) {
+  std::map<std::string, std::pair<int, int>> n; // verdict -> {with an erratum id, without}
+  for (const auto& r : all) (r.at("erratum").is_string() ? n[verdict_of(r)].first : n[verdict_of(r)].second)++;
+  std::ostringstream md;
+  int thesis = 0, not_as_printed = 0, explained = 0, findings = 0;
+  md << "Rows that test the thesis (a printed value or a statement located in its text), by verdict and by "
+        "whether an erratum of \\ref errata explains them:\n\n"
+     << "| verdict | rows | with an erratum | without an erratum |\n|---|---|---|---|\n";
+  for (const auto& v : walters::audit::verdicts()) {
+    if (walters::audit::is_finding(v)) continue;
+    const auto [with, without] = n[v];
+    md << "| " << v << " | " << with + without << " | " << with << " | " << without << " |\n";
+    thesis += with + without;
+    if (v == "erratum" || v == "not-reproduced" || v == "claim-fails") {
+      not_as_printed += with + without;
+      explained += with;
+    }
+  }
+  if (n.count("missing")) md << "| (no record) | " << n["missing"].first + n["missing"].second << " | | |\n";
+  for (const auto& v : {"finding-holds", "finding-fails"}) findings += n[v].first + n[v].second;
+  md << "\n" << thesis << " rows test the thesis; " << not_as_printed
+     << " of them do not hold as printed (erratum, not-reproduced, claim-fails), " << explained
+     << " of those with an erratum that explains or checks them. " << findings
+     << " further rows are the project's own findings (finding-holds " << n["finding-holds"].first + n["finding-holds"].second
+     << ", finding-fails " << n["finding-fails"].first + n["finding-fails"].second
+     << "): checks of things the thesis does not state, listed apart under Findings and never counted "
+        "among the thesis's failures.\n";
+  return md.str();
+}
+
+// The findings: what the project checks beyond the thesis's statements, each with its basis.
+std::string findings_table(const json& all) {
+  std::ostringstream md;
+  md << "\n## Findings\n\n"
+        "Checks of things the thesis does not state: the project's own findings, with the basis of each "
+        "(what is tested and why). They are not claims of the thesis, and a failing finding is not an "
+        "error of the thesis.\n\n"
+     << "| row | what is tested | computed | verdict | basis and note |\n|---|---|---|---|---|\n";
+  std::size_t count = 0;
+  for (const auto& r : all) {
+    if (!walters::audit::is_finding(verdict_of(r))) continue;
+    ++count;
+    const std::string key = r.at("key").get<std::string>();
+    std::string basis = r.contains("basis") && r.at("basis").is_string() ? r.at("basis").get<std::string>() : "";
+    std::string fn = r.at("function").get<std::string>();
+    if (!fn.empty()) fn += "(). ";
+    std::string verdict = cell(r.at("verdict"));
+    if (r.at("erratum").is_string())
+      verdict += "<br>\\ref " + doxygen_label(r.at("erratum").get<std::string>()) + " \"" + cell(r.at("erratum")) + "\"";
+    md << "| \\anchor audit-" << doxygen_label(key) << " `" << cell(json(key)) << "`<br>" << cell(r.at("source"))
+       << " | " << cell(r.at("quantity")) << " | " << cell(r.at("computed")) << " | " << verdict << " | **Basis:** "
+       << cell(json(basis)) << " " << fn << cell(r.at("note")) << " |\n";
+  }
+  if (count == 0) md << "| — | no findings | | | |\n";
+  return md.str();
+}
+
 } // namespace
 
 int main(int argc, char** argv) try {
@@ -448,10 +515,7 @@ int main(int argc, char** argv) try {
      << ledger.size() << " ledger rows (validation/ledger/); machine-readable twin: `audit.json`. "
         "Each row has an anchor named after its key; erratum ids link to \\ref errata. Tolerances are half a unit in the last "
         "printed digit unless the note says otherwise.\n\n"
-     << "| verdict | rows |\n|---|---|\n";
-  for (const auto& v : walters::audit::verdicts()) md << "| " << v << " | " << counts[v] << " |\n";
-  if (counts.count("missing")) md << "| (no record) | " << counts["missing"] << " |\n";
-  md << errata_summary.markdown;
+     << verdict_counts(all) << errata_summary.markdown << findings_table(all);
   for (const auto& [section, rows] : by_section) {
     // Five columns (readable at laptop width); each row carries a stable anchor named after
     // its key and links its erratum (anchors: see doxygen_label()).
@@ -459,6 +523,8 @@ int main(int argc, char** argv) try {
        << "| row | printed | computed (± tolerance) | verdict | function and note |\n"
        << "|---|---|---|---|---|\n";
     for (const auto& r : rows) {
+      if (r.at("verdict").is_string() && walters::audit::is_finding(r.at("verdict").get<std::string>()))
+        continue; // in the findings table
       std::string fn = r.at("function").get<std::string>();
       if (!fn.empty()) fn += "(). ";
       std::string note = r.at("note").get<std::string>();
