@@ -28,7 +28,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numbers>
+#include <regex>
+#include <string>
 
 BOOST_AUTO_TEST_SUITE(exercises)
 
@@ -174,6 +179,39 @@ BOOST_AUTO_TEST_CASE(robust_scalar_kalman) {
   const auto f = ctl::kalman(m1(-1.0), m1(1.0), m1(1.0), m1(1.0), m1(1.0));
   check_answer("robust_scalar_kalman", {f.P(0, 0), f.estimator_poles(0).real()});
   BOOST_TEST(std::abs(f.L(0, 0) - f.P(0, 0)) < 1e-12); // L = P C^T V^-1 with C = V = 1
+}
+
+// ---- every derivation page
+BOOST_AUTO_TEST_CASE(every_page_has_a_worked_example_and_checked_exercises) {
+  // Each derivations/*.md shows a worked example (\snippet of tests/examples/example_NAME.cpp and
+  // its output @example-output:NAME@) and at least one exercise; every exercise's answer is
+  // checked by a check_answer("ID", ...) of this file.
+  std::ifstream self(WALTERS_SOURCE_DIR "/tests/examples/exercises.cpp");
+  const std::string checks((std::istreambuf_iterator<char>(self)), std::istreambuf_iterator<char>());
+  int pages = 0, exercises = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(WALTERS_SOURCE_DIR "/derivations")) {
+    if (entry.path().extension() != ".md") continue;
+    ++pages;
+    std::ifstream in(entry.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::regex snippet(R"(\\snippet example_([a-z0-9_]+)\.cpp ([a-z0-9_]+))");
+    std::smatch m;
+    BOOST_TEST_REQUIRE(std::regex_search(text, m, snippet), entry.path().filename() << ": no worked example");
+    BOOST_TEST(std::filesystem::exists(WALTERS_SOURCE_DIR "/tests/examples/example_" + m[1].str() + ".cpp"));
+    BOOST_TEST(text.find("@example-output:" + m[1].str() + "@") != std::string::npos,
+               entry.path().filename() << ": the output of example " << m[1] << " is not shown");
+    const std::regex anchor(R"(\\anchor exercise_([a-z0-9_]+) )");
+    int here = 0;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), anchor); it != std::sregex_iterator(); ++it) {
+      ++here;
+      BOOST_TEST(checks.find("check_answer(\"" + (*it)[1].str() + "\"") != std::string::npos,
+                 "exercise " << (*it)[1] << " has no check");
+    }
+    BOOST_TEST(here >= 1, entry.path().filename() << ": no exercise");
+    exercises += here;
+  }
+  BOOST_TEST(pages >= 14);
+  BOOST_TEST(exercises >= 20);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
