@@ -8,6 +8,7 @@ set(WALTERS_LEDGER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/ledger")
 set(WALTERS_ERRATA_MD "${PROJECT_SOURCE_DIR}/docs/errata.md")
 set(WALTERS_ITEMS_TSV "${PROJECT_SOURCE_DIR}/docs/coverage/thesis_items.tsv")
 set(WALTERS_ERRATA_TSV "${CMAKE_CURRENT_SOURCE_DIR}/errata.tsv")
+set(WALTERS_CLAIMS_TSV "${CMAKE_CURRENT_SOURCE_DIR}/claims.tsv")
 
 add_library(walters_audit_support STATIC support/audit.cpp)
 target_include_directories(walters_audit_support PUBLIC support)
@@ -17,6 +18,7 @@ target_compile_definitions(walters_audit_support PUBLIC
   WALTERS_ERRATA_MD="${WALTERS_ERRATA_MD}"
   WALTERS_ITEMS_TSV="${WALTERS_ITEMS_TSV}"
   WALTERS_ERRATA_TSV="${WALTERS_ERRATA_TSV}"
+  WALTERS_CLAIMS_TSV="${WALTERS_CLAIMS_TSV}"
   WALTERS_DEFAULT_AUDIT_DIR="${WALTERS_AUDIT_DIR}"
   WALTERS_VALIDATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   WALTERS_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/cases")
@@ -86,7 +88,7 @@ add_custom_target(coverage
 add_dependencies(coverage walters_coverage audit)
 
 # The runner's verdict rules can fail: one case per rule (validation/rules/README.md).
-foreach(case_expect IN ITEMS ok:pass r4-marked:pass r1:R1 r2:R2 r3:R3 r4:R4 r5:R5 r6:R6)
+foreach(case_expect IN ITEMS ok:pass r4-marked:pass r1:R1 r2:R2 r3:R3 r4:R4 r5:R5 r6:R6 r7:R7)
   string(REPLACE ":" ";" pair "${case_expect}")
   list(GET pair 0 case)
   list(GET pair 1 expect)
@@ -99,3 +101,13 @@ foreach(case_expect IN ITEMS ok:pass r4-marked:pass r1:R1 r2:R2 r3:R3 r4:R4 r5:R
 endforeach()
 
 walters_single_threaded_blas_tests()
+
+# Maintainer check: every quote span of validation/claims.tsv and validation/conclusions.tsv
+# against the thesis text, when ../shared/thesis/walters-1993.md is beside the checkout (a
+# user's clone does not hold the thesis: the test then reports itself skipped, saying why).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_FOUND)
+  add_test(NAME validation.quote_spans
+           COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/scripts/thesis-spans" check)
+  set_tests_properties(validation.quote_spans PROPERTIES LABELS validation SKIP_RETURN_CODE 77)
+endif()

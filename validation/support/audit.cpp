@@ -1,4 +1,5 @@
 #include "audit.hpp"
+#include "tsv.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -14,6 +15,9 @@
 
 #ifndef WALTERS_LEDGER_DIR
 #error "WALTERS_LEDGER_DIR must be defined by the build"
+#endif
+#ifndef WALTERS_CLAIMS_TSV
+#error "WALTERS_CLAIMS_TSV must be defined by the build"
 #endif
 
 namespace walters::audit {
@@ -99,6 +103,12 @@ nlohmann::ordered_json to_json(const Record& r) {
   else
     j["search"] = nullptr;
   j["basis"] = r.basis.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.basis);
+  if (r.quote_span)
+    j["quote_span"] = {{"start", r.quote_span->start},     {"words", r.quote_span->words},
+                       {"sha1", r.quote_span->sha1},       {"section", r.quote_span->section},
+                       {"paragraph", r.quote_span->paragraph}};
+  else
+    j["quote_span"] = nullptr;
   return j;
 }
 
@@ -140,6 +150,26 @@ std::vector<LedgerRow> read_ledger(const fs::path& folder) {
   return rows;
 }
 
+std::map<std::string, ClaimLocation> read_claim_locations(const fs::path& file) {
+  const data::Table t(file);
+  std::map<std::string, ClaimLocation> out;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const std::string key = t.text(i, "key"), basis = t.text(i, "basis");
+    const bool has_span = t.text(i, "start") != "-";
+    if (has_span == (basis != "-"))
+      throw std::runtime_error(file.string() + ": " + key + " needs either a quote span or a basis, not " +
+                               (has_span ? "both" : "neither"));
+    ClaimLocation loc;
+    if (has_span)
+      loc.span = QuoteSpan{std::stol(t.text(i, "start")), std::stol(t.text(i, "words")), t.text(i, "sha1"),
+                           t.text(i, "section"), std::stol(t.text(i, "paragraph"))};
+    else
+      loc.basis = basis;
+    if (!out.emplace(key, loc).second) throw std::runtime_error(file.string() + ": " + key + " listed twice");
+  }
+  return out;
+}
+
 std::vector<std::string> read_erratum_ids(const fs::path& errata_md) {
   std::ifstream in(errata_md);
   if (!in) throw std::runtime_error("cannot read " + errata_md.string());
@@ -176,16 +206,18 @@ double half_unit_tolerance(const std::string& text) { return search_detail::half
 
 Session::Session(std::string program, int argc, char** argv)
     : program_(std::move(program)), out_(WALTERS_DEFAULT_AUDIT_DIR), errata_(WALTERS_ERRATA_MD) {
-  fs::path ledger = WALTERS_LEDGER_DIR;
+  fs::path ledger = WALTERS_LEDGER_DIR, claims = WALTERS_CLAIMS_TSV;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--ledger") ledger = argv[i + 1];
+    else if (flag == "--claims") claims = argv[i + 1];
     else if (flag == "--out") out_ = argv[i + 1];
     else if (flag == "--errata") errata_ = argv[i + 1];
     else throw std::invalid_argument("unknown option " + flag);
   }
   for (auto& row : read_ledger(ledger))
     if (row.program == program_) rows_.push_back(std::move(row));
+  locations_ = read_claim_locations(claims);
   fs::create_directories(out_ / "records");
   fs::create_directories(out_ / "figures");
 }
@@ -273,11 +305,15 @@ void Session::impact(Impact entry) { impacts_.push_back(std::move(entry)); }
 
 Record& Session::claim(const std::string& key, bool holds, std::optional<double> computed,
                        const std::string& function, const std::string& note) {
+  const auto at = locations_.find(key);
+  if (at != locations_.end() && !at->second.basis.empty())
+    return finding(key, holds, computed, function, note, at->second.basis);
   Record& r = fresh(key);
   r.computed = computed;
   r.verdict = holds ? "claim-holds" : "claim-fails";
   r.function = function;
   r.note = note;
+  if (at != locations_.end()) r.quote_span = at->second.span;
   return r;
 }
 

@@ -73,6 +73,26 @@ struct Impact {
   std::string note;
 };
 
+/// Where a claim is stated in the thesis: a span of the normalised thesis text (lowercase, every
+/// run of characters other than a-z and 0-9 one space, split on spaces) and, for a reader with
+/// the printed thesis, its section and paragraph (scripts/thesis-spans checks both).
+struct QuoteSpan {
+  long start{};        ///< index of the first word
+  long words{};        ///< number of words
+  std::string sha1;    ///< first 12 hex digits of the SHA-1 of the words joined by single spaces
+  std::string section; ///< thesis section, e.g. "3.2.2 (Lifting-Line Theory)"
+  long paragraph{};    ///< prose paragraph of the section holding (or, for an equation, before) it
+};
+
+/// The entry of validation/claims.tsv for a claim row: its span, or the basis of a finding.
+struct ClaimLocation {
+  std::optional<QuoteSpan> span; ///< set for a claim of the thesis
+  std::string basis;             ///< set for a finding (the thesis does not state it)
+};
+
+/// validation/claims.tsv: key -> span or basis. Throws when a row has both or neither.
+std::map<std::string, ClaimLocation> read_claim_locations(const std::filesystem::path& file);
+
 /// One audit.json record.
 struct Record {
   LedgerRow row;
@@ -86,6 +106,8 @@ struct Record {
   std::optional<SearchSummary> search;
   /// Findings only: what the project tests and why (the thesis does not state it).
   std::string basis;
+  /// Claims only: where the thesis states what the row tests.
+  std::optional<QuoteSpan> quote_span;
 };
 
 nlohmann::ordered_json to_json(const Record& record);
@@ -123,7 +145,7 @@ void render_figures(const std::filesystem::path& dir, const std::vector<std::str
 /// The record-keeping of one validation program.
 class Session {
 public:
-  /// Reads `--ledger DIR`, `--out DIR` and `--errata FILE` from the command line; the
+  /// Reads `--ledger DIR`, `--out DIR`, `--errata FILE` and `--claims FILE` from the command line; the
   /// defaults are compiled in (the source tree and the configured audit folder).
   Session(std::string program, int argc, char** argv);
 
@@ -156,7 +178,9 @@ public:
   /// Records the effect of an erratum's correction downstream (collected into errata.json).
   void impact(Impact entry);
 
-  /// A qualitative claim checked with a number: `claim-holds` or `claim-fails`.
+  /// A qualitative claim checked with a number: `claim-holds` or `claim-fails`, located in the
+  /// thesis by its span in validation/claims.tsv. A row that the table lists with a basis
+  /// instead (the thesis does not state it) becomes `finding-holds` or `finding-fails`.
   Record& claim(const std::string& key, bool holds, std::optional<double> computed,
                 const std::string& function, const std::string& note);
 
@@ -190,6 +214,7 @@ private:
   std::string program_;
   std::filesystem::path out_;
   std::filesystem::path errata_;
+  std::map<std::string, ClaimLocation> locations_;
   std::vector<LedgerRow> rows_;
   std::map<std::string, Record> records_;
   std::vector<Impact> impacts_;

@@ -14,6 +14,7 @@
 //   R5 every erratum of docs/errata.md has exactly one row in validation/errata.tsv with a known
 //      kind, inherited ids that exist and a smallest reading.
 //   R6 a finding (finding-holds / finding-fails) has a basis: what the project tests and why.
+//   R7 a claim (claim-holds / claim-fails) has a quote_span: where the thesis states it.
 // It also writes <out>/errata.json (one object per erratum id, see docs/audit-format.md) and
 // the errata graph <out>/figures/errata.dot (rendered to errata.svg when Graphviz is installed).
 
@@ -176,6 +177,11 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     if (walters::audit::is_finding(verdict) &&
         (!r.contains("basis") || !r.at("basis").is_string() || r.at("basis").get<std::string>().empty())) {
       std::cerr << "audit: FAIL R6 " << key << ": a finding without a basis\n";
+      ++problems;
+    }
+    if ((verdict == "claim-holds" || verdict == "claim-fails") &&
+        (!r.contains("quote_span") || !r.at("quote_span").is_object())) {
+      std::cerr << "audit: FAIL R7 " << key << ": a claim without a quote_span (located in the thesis, or a finding)\n";
       ++problems;
     }
     if (verdict == "not-reproduced") {
@@ -537,6 +543,13 @@ int main(int argc, char** argv) try {
                 std::string(rejected ? "Reading that matches the print, rejected: " : "Reading that matches the print: ") +
                 label + " = " + cell(v.at("computed")) +
                 (rejected ? " (" + v.at("rejected_because").get<std::string>() + ")" : std::string()) + ".";
+      }
+      if (r.contains("quote_span") && r.at("quote_span").is_object()) {
+        const auto& q = r.at("quote_span");
+        note += (note.empty() || note.back() == '.' ? " " : ". ") + std::string("Stated in Section ") +
+                q.at("section").get<std::string>() + ", paragraph " + std::to_string(q.at("paragraph").get<long>()) +
+                " (thesis words " + std::to_string(q.at("start").get<long>()) + "-" +
+                std::to_string(q.at("start").get<long>() + q.at("words").get<long>() - 1) + ").";
       }
       if (r.contains("search") && r.at("search").is_object())
         note += (note.empty() || note.back() == '.' ? " " : ". ") + std::string("Reading search: ") +
