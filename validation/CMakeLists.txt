@@ -9,6 +9,7 @@ set(WALTERS_ERRATA_MD "${PROJECT_SOURCE_DIR}/docs/errata.md")
 set(WALTERS_ITEMS_TSV "${PROJECT_SOURCE_DIR}/docs/coverage/thesis_items.tsv")
 set(WALTERS_ERRATA_TSV "${CMAKE_CURRENT_SOURCE_DIR}/errata.tsv")
 set(WALTERS_CLAIMS_TSV "${CMAKE_CURRENT_SOURCE_DIR}/claims.tsv")
+set(WALTERS_CONCLUSIONS_TSV "${CMAKE_CURRENT_SOURCE_DIR}/conclusions.tsv")
 
 add_library(walters_audit_support STATIC support/audit.cpp)
 target_include_directories(walters_audit_support PUBLIC support)
@@ -19,6 +20,7 @@ target_compile_definitions(walters_audit_support PUBLIC
   WALTERS_ITEMS_TSV="${WALTERS_ITEMS_TSV}"
   WALTERS_ERRATA_TSV="${WALTERS_ERRATA_TSV}"
   WALTERS_CLAIMS_TSV="${WALTERS_CLAIMS_TSV}"
+  WALTERS_CONCLUSIONS_TSV="${WALTERS_CONCLUSIONS_TSV}"
   WALTERS_DEFAULT_AUDIT_DIR="${WALTERS_AUDIT_DIR}"
   WALTERS_VALIDATION_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   WALTERS_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/cases")

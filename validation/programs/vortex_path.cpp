@@ -260,39 +260,73 @@ int main(int argc, char** argv) {
                 "(3.31) over R times the direct-sum d(theta)/dx: " + num(rate31 / (R * direct), 15));
   }
   {
-    // Full wing-body: printed Cartesian and polar forms against the direct sum.
-    double w_rel = 0, v_flip = 0, a_flip = 0, t_flip = 0, v_first = 0;
-    for (double ab : {1.2, 1.5, 3.0})
-      for (double th : {-0.6, 0.1, 0.5, 1.0})
-        for (double x : {0.0, 5.0, 50.0}) {
-          const auto p = vx::full_wing_rates_printed(0.01, ab, th, x);
-          const auto d = vx::full_wing_rates(0.01, ab, th, x);
-          const auto geo = vx::full_wing_distances(ab, th);
-          auto ub = [&](double dd) { return 0.01 / dd * (1 + x / std::hypot(x, dd)); };
-          const double v_first_form = ub(geo.d1) * std::sin(th) + ub(geo.d2) * geo.sin_phi;
-          w_rel = std::max(w_rel, std::abs(p.dz - d.dz) / std::abs(d.dz));
-          v_flip = std::max(v_flip, std::abs(p.dy + d.dy) / std::abs(d.dy));
-          a_flip = std::max(a_flip, std::abs(p.dabar + d.dabar) / std::abs(d.dabar));
-          t_flip = std::max(t_flip, std::abs(p.dtheta + d.dtheta) / std::abs(d.dtheta));
-          v_first = std::max(v_first, std::abs(v_first_form - d.dy) / std::abs(d.dy));
-        }
+    // Full wing-body: printed Cartesian and polar forms against a direct Biot-Savart sum, under
+    // both senses of theta that the printed geometry allows (d3 = 2a cos(theta) puts theta at the
+    // +y axis; the text does not say which way it turns). Counter-clockwise: starboard vortex at
+    // y = a cos(theta), z = a sin(theta). Clockwise, the sense of the half-wing theta (from +z
+    // towards +y): y = a cos(theta), z = -a sin(theta). The pair descends in both (same strengths).
+    struct Worst {
+      double dz = 0, dy = 0, dabar = 0, dtheta = 0, v_first = 0;
+    };
+    auto compare = [&](bool clockwise) {
+      Worst w;
+      for (double ab : {1.2, 1.5, 3.0})
+        for (double th : {-0.6, 0.1, 0.5, 1.0})
+          for (double x : {0.0, 5.0, 50.0}) {
+            const double nu = 0.01, gamma = 4.0 * std::numbers::pi * nu;
+            const double c = std::cos(th), sn = clockwise ? -std::sin(th) : std::sin(th);
+            const vx::LineVortex starboard{ab * c, ab * sn, gamma}, port{-ab * c, ab * sn, -gamma};
+            const auto own = vx::circle_images(starboard, 1.0), other = vx::circle_images(port, 1.0);
+            const std::array<vx::LineVortex, 5> inducing{port, own[0], own[1], other[0], other[1]};
+            const auto u = vx::induced_velocity(inducing, starboard.y, starboard.z, x);
+            // Rates of the polar coordinates in the chosen sense: d(position)/d(theta) = (-a sin, a cos) or (-a sin, -a cos).
+            const double s = std::sin(th);
+            const double dabar = u.v * c + u.w * sn; // (v y + w z)/a
+            const double dtheta = clockwise ? (-u.v * s - u.w * c) / ab : (-u.v * s + u.w * c) / ab;
+            const auto p = vx::full_wing_rates_printed(nu, ab, th, x);
+            const auto geo = vx::full_wing_distances(ab, th);
+            auto ub = [&](double dd) { return nu / dd * (1 + x / std::hypot(x, dd)); };
+            const double v_first_form = ub(geo.d1) * std::sin(th) + ub(geo.d2) * geo.sin_phi;
+            auto rel = [](double printed, double direct) { return std::abs(printed - direct) / std::abs(direct); };
+            w.dz = std::max(w.dz, rel(p.dz, u.w));
+            w.dy = std::max(w.dy, rel(p.dy, u.v));
+            w.dabar = std::max(w.dabar, rel(p.dabar, dabar));
+            w.dtheta = std::max(w.dtheta, rel(p.dtheta, dtheta));
+            w.v_first = std::max(w.v_first, rel(v_first_form, u.v));
+          }
+      return w;
+    };
+    const Worst ccw = compare(false), cw = compare(true);
+    constexpr double agree = 1e-10;
+    auto agreeing = [&](const Worst& w) {
+      return (w.dz < agree) + (w.dy < agree) + (w.dabar < agree) + (w.dtheta < agree) + (w.v_first < agree);
+    };
+    // The convention under which the printed set agrees best decides; the other is reported.
+    const bool use_cw = agreeing(cw) >= agreeing(ccw);
+    const Worst& w = use_cw ? cw : ccw;
     const std::string grid = " over abar in {1.2, 1.5, 3}, theta in {-0.6, 0.1, 0.5, 1} rad, xbar in {0, 5, 50}";
-    audit.claim("S3.2.1/full/dz", w_rel < 1e-10, w_rel, "walters::vortex::full_wing_rates",
-                "printed dz/dx = -u1 cos(theta) + u2 cos(phi) - u3 vs direct Biot-Savart sum: largest relative "
-                "difference " + num(w_rel, 3) + grid);
-    audit.claim("S3.2.1/full/dy", false, v_flip, "walters::vortex::full_wing_rates",
-                "printed dy/dx = nu[-(..) sin(theta)/d1 + (..) sin(phi)/d2] is the exact negative of the direct sum: "
-                "largest |printed + direct|/|direct| = " + num(v_flip, 3) + grid);
-    audit.claim("S3.2.1/full/v-first-form", v_first < 1e-10, v_first, "walters::vortex::full_wing_rates",
-                "first printed form v = u1 sin(theta) + u2 sin(phi): largest relative difference from the direct "
-                "sum " + num(v_first, 3) + " (the u2 term has the wrong sign; direct: u1 sin(theta) - u2 sin(phi))");
-    audit.claim("S3.2.1/Eq3.33", false, a_flip, "walters::vortex::full_wing_rates",
-                "printed (3.33) is the exact negative of the direct-sum d(abar)/dx: largest |printed + direct|/|direct| = " +
-                    num(a_flip, 3) + grid + "; printed and direct agree only if Gamma0 is reversed, which also "
-                    "reverses the correct dz/dx (the pair would rise)");
-    audit.claim("S3.2.1/Eq3.34", false, t_flip, "walters::vortex::full_wing_rates",
-                "printed (3.34) is the exact negative of the direct-sum d(theta)/dx: largest |printed + direct|/|direct| = " +
-                    num(t_flip, 3) + grid);
+    const std::string sense = use_cw ? "theta measured clockwise (from +y towards -z, the sense of the half-wing theta)"
+                                     : "theta measured counter-clockwise (from +y towards +z)";
+    auto other = [&](double v_ccw, double v_cw) {
+      return "; with theta measured " + std::string(use_cw ? "counter-clockwise" : "clockwise") +
+             " the largest relative difference is " + num(use_cw ? v_ccw : v_cw, 3);
+    };
+    audit.claim("S3.2.1/full/dz", w.dz < agree, w.dz, "walters::vortex::full_wing_rates_printed",
+                "printed dz/dx = -u1 cos(theta) + u2 cos(phi) - u3 vs a direct Biot-Savart sum, " + sense +
+                    ": largest relative difference " + num(w.dz, 3) + grid + other(ccw.dz, cw.dz));
+    audit.claim("S3.2.1/full/dy", w.dy < agree, w.dy, "walters::vortex::full_wing_rates_printed",
+                "printed dy/dx = nu[-(..) sin(theta)/d1 + (..) sin(phi)/d2] vs the direct sum, " + sense +
+                    ": largest relative difference " + num(w.dy, 3) + grid + other(ccw.dy, cw.dy));
+    audit.claim("S3.2.1/full/v-first-form", w.v_first < agree, w.v_first, "walters::vortex::full_wing_rates_printed",
+                "first printed form v = u1 sin(theta) + u2 sin(phi) vs the direct sum, " + sense +
+                    ": largest relative difference " + num(w.v_first, 3) + grid + other(ccw.v_first, cw.v_first) +
+                    " (the second printed form, the dy/dx line, has -u1 sin(theta): the first form's u1 sign is the one slip)");
+    audit.claim("S3.2.1/Eq3.33", w.dabar < agree, w.dabar, "walters::vortex::full_wing_rates_printed",
+                "printed (3.33) vs the direct-sum d(abar)/dx, " + sense + ": largest relative difference " +
+                    num(w.dabar, 3) + grid + other(ccw.dabar, cw.dabar));
+    audit.claim("S3.2.1/Eq3.34", w.dtheta < agree, w.dtheta, "walters::vortex::full_wing_rates_printed",
+                "printed (3.34) vs the direct-sum d(theta)/dx, " + sense + ": largest relative difference " +
+                    num(w.dtheta, 3) + grid + other(ccw.dtheta, cw.dtheta));
   }
 
   // ---- Figure 5-3: vortex path in the y-z plane with body and aft surfaces ---------------------

@@ -2,7 +2,7 @@
 // <out>/audit.json and <out>/audit.md, and checks the whole ledger.
 //
 // usage: walters_audit_runner [--ledger DIR] [--out DIR] [--errata FILE] [--items FILE]
-//                             [--errata-kinds FILE]
+//                             [--errata-kinds FILE] [--conclusions FILE]
 // Exit status 1 when a ledger row has no record, a verdict differs from the one the ledger
 // expects, an erratum id is not defined in docs/errata.md, or a verdict rule is broken:
 //   R1 a not-reproduced row holds a reading that reproduces the print without a
@@ -16,7 +16,8 @@
 //   R6 a finding (finding-holds / finding-fails) has a basis: what the project tests and why.
 //   R7 a claim (claim-holds / claim-fails) has a quote_span: where the thesis states it.
 // It also writes <out>/errata.json (one object per erratum id, see docs/audit-format.md) and
-// the errata graph <out>/figures/errata.dot (rendered to errata.svg when Graphviz is installed).
+// the errata graph <out>/figures/errata.dot (rendered to errata.svg when Graphviz is installed),
+// and <out>/conclusions.json, the register of the thesis's conclusions (validation/conclusions.tsv).
 
 #include "audit.hpp"
 #include "tsv.hpp"
@@ -33,6 +34,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -60,6 +62,7 @@ std::string section_of(const std::string& source, const std::map<std::string, st
 }
 
 std::string cell(const json& v, int digits = 6);
+std::string doxygen_label(std::string id);
 
 std::vector<std::string> split(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -73,8 +76,43 @@ std::vector<std::string> split(const std::string& text, char sep) {
 }
 
 struct ErrataSummary {
-  std::string markdown; // the root-errata section of audit.md
+  std::string markdown;     // the root-errata section of audit.md
+  std::string register_md;  // the register of conclusions that opens audit.md
 };
+
+// A truth value that may be undetermined (a row that depends on an unstated input).
+using Truth = std::optional<bool>;
+
+Truth truth_and(Truth a, Truth b) {
+  if ((a && !*a) || (b && !*b)) return false;
+  if (!a || !b) return std::nullopt;
+  return true;
+}
+
+std::string truth_text(Truth t) { return !t ? "undetermined" : *t ? "holds" : "**fails**"; }
+
+// How a row bears on a conclusion, as printed and corrected (docs/audit-format.md, conclusions.json):
+// claims and findings by their verdict, corrected where an erratum explains a failing check or
+// where a recomputed impact changes the row's outcome; printed values by whether they are what
+// the equations give (as printed) and whether the errata account for them (corrected).
+struct RowBearing {
+  Truth printed, corrected;
+  bool truth_valued{}; // a claim, a finding or an unstated-input row (else a printed value)
+};
+
+RowBearing row_bearing(const json& r, bool impact_changes) {
+  const std::string v = r.at("verdict").is_string() ? r.at("verdict").get<std::string>() : "";
+  const bool explained = r.at("erratum").is_string();
+  RowBearing b;
+  if (v == "claim-holds" || v == "finding-holds") b = {true, true, true};
+  else if (v == "claim-fails" || v == "finding-fails") b = {false, explained, true};
+  else if (v == "unstated-input") b = {std::nullopt, std::nullopt, true};
+  else if (v == "reproduced") b = {true, true, false};
+  else if (v == "erratum") b = {false, true, false};
+  else b = {false, std::nullopt, false}; // not-reproduced, or no record
+  if (impact_changes && b.truth_valued && b.printed) b.corrected = !*b.printed;
+  return b;
+}
 
 // Title of every "## E-..." heading of docs/errata.md.
 std::map<std::string, std::string> erratum_titles(const fs::path& errata_md) {
@@ -96,7 +134,7 @@ bool matching_accepted(const json& v) {
 
 // The verdict rules R1-R5, errata.json and the errata graph. Adds to `problems`.
 ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::path& kinds_file,
-                               const fs::path& out, int& problems) {
+                               const fs::path& conclusions_file, const fs::path& out, int& problems) {
   static const std::vector<std::string> kinds{"equation-typo", "arithmetic",          "transcription", "program",
                                               "units",         "inconsistent-inputs", "other"};
   const auto titles = erratum_titles(errata_md);
@@ -243,6 +281,65 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
         }
       };
 
+  // The register of conclusions (validation/conclusions.tsv -> conclusions.json).
+  struct Conclusion {
+    std::string id, section, statement;
+    long paragraph{}, start{}, words{};
+    std::string sha1;
+    std::vector<std::string> rows; // a leading '!': the row's failure supports the conclusion
+    Truth printed, corrected;
+  };
+  std::vector<Conclusion> conclusions;
+  {
+    std::map<std::string, const json*> by_key;
+    for (const auto& r : all) by_key[r.at("key").get<std::string>()] = &r;
+    std::set<std::string> changed_by_impact;
+    for (const auto& [id, list] : impact_of)
+      for (const auto& i : list)
+        if (i.at("conclusion_changed").get<bool>()) changed_by_impact.insert(i.at("key").get<std::string>());
+    const walters::data::Table t(conclusions_file);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      Conclusion c{t.text(i, "id"), t.text(i, "section"), t.text(i, "statement"), std::stol(t.text(i, "paragraph")),
+                   std::stol(t.text(i, "start")), std::stol(t.text(i, "words")), t.text(i, "sha1"),
+                   split(t.text(i, "rows"), ','), std::nullopt, std::nullopt};
+      Truth p_claims = true, c_claims = true, p_values = true, c_values = true;
+      bool any_claim = false;
+      for (const auto& entry : c.rows) {
+        const bool negated = !entry.empty() && entry.front() == '!';
+        const std::string key = negated ? entry.substr(1) : entry;
+        const auto it = by_key.find(key);
+        if (it == by_key.end()) {
+          std::cerr << "audit: FAIL conclusion " << c.id << " rests on " << key << ", which is not in the ledger\n";
+          ++problems;
+          continue;
+        }
+        RowBearing b = row_bearing(*it->second, changed_by_impact.count(key) > 0);
+        if (negated) {
+          if (b.printed) b.printed = !*b.printed;
+          if (b.corrected) b.corrected = !*b.corrected;
+        }
+        if (b.truth_valued) {
+          any_claim = true;
+          p_claims = truth_and(p_claims, b.printed);
+          c_claims = truth_and(c_claims, b.corrected);
+        } else {
+          p_values = truth_and(p_values, b.printed);
+          c_values = truth_and(c_values, b.corrected);
+        }
+      }
+      c.printed = any_claim ? p_claims : p_values;
+      c.corrected = any_claim ? c_claims : c_values;
+      conclusions.push_back(std::move(c));
+    }
+  }
+  auto rests_on = [](const Conclusion& c, const std::string& key) {
+    return std::any_of(c.rows.begin(), c.rows.end(), [&](const std::string& e) {
+      return e == key || (!e.empty() && e.front() == '!' && e.substr(1) == key);
+    });
+  };
+  std::map<std::string, std::vector<std::string>> conclusions_of; // erratum -> conclusion ids reached
+  std::map<std::string, std::vector<std::string>> errata_reaching; // conclusion -> errata
+
   json ej = json::array();
   std::ostringstream md, dot;
   md << "\n## Root errata\n\n"
@@ -251,8 +348,8 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
         "inherit from it and through the recomputed impact) and whether a conclusion of the thesis "
         "changes when the corrected value is carried downstream. Machine-readable: `errata.json`; "
         "evidence: docs/errata.md.\n\n"
-     << "| root erratum | kind | rows explained | propagates to | conclusion changed | smallest reading |\n"
-     << "|---|---|---|---|---|---|\n";
+     << "| root erratum | kind | rows explained | propagates to | conclusions reached | conclusion changed | smallest reading |\n"
+     << "|---|---|---|---|---|---|---|\n";
   dot << "digraph errata {\n  rankdir=LR;\n  node [fontsize=10, fontname=\"sans\"];\n";
   std::size_t roots = 0, changed = 0;
   for (const auto& id : order) {
@@ -276,6 +373,16 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     for (const auto& i : impact) prop.push_back(i.at("key").get<std::string>());
     std::sort(prop.begin(), prop.end());
     prop.erase(std::unique(prop.begin(), prop.end()), prop.end());
+    std::vector<std::string> checked;
+    for (const auto& c : conclusions) {
+      const bool reached =
+          std::any_of(rows_of[id].begin(), rows_of[id].end(), [&](const std::string& k) { return rests_on(c, k); }) ||
+          std::any_of(prop.begin(), prop.end(), [&](const std::string& k) { return rests_on(c, k); });
+      if (!reached) continue;
+      checked.push_back(c.id);
+      errata_reaching[c.id].push_back(id);
+    }
+    conclusions_of[id] = checked;
     ej.push_back({{"id", id},
                   {"kind", m.kind},
                   {"inherits", m.inherits},
@@ -288,7 +395,8 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
                   {"smallest_reading", m.smallest},
                   {"transcription", m.transcription},
                   {"propagates_to", prop},
-                  {"downstream_conclusion_changed", conclusion || via_children}});
+                  {"downstream_conclusion_changed", conclusion || via_children},
+                  {"conclusions_checked", checked}});
     const bool root = m.inherits.empty();
     dot << "  \"" << id << "\" [shape=box, style=" << (root ? "\"filled,bold\"" : "filled")
         << ", fillcolor=\"" << (conclusion ? "#f4a582" : root ? "#fddbc7" : "#f7f7f7") << "\"];\n";
@@ -303,8 +411,10 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     std::string direct, down;
     for (const auto& k : rows_of[id]) direct += (direct.empty() ? "" : ", ") + ("`" + k + "`");
     for (const auto& k : prop) down += (down.empty() ? "" : ", ") + ("`" + k + "`");
+    std::string reached;
+    for (const auto& c : checked) reached += (reached.empty() ? "" : ", ") + ("`" + c + "`");
     md << "| " << id << " | " << m.kind << " | " << (direct.empty() ? "— (no row cites it)" : direct) << " | "
-       << (down.empty() ? "—" : down) << " | "
+       << (down.empty() ? "—" : down) << " | " << (reached.empty() ? "— (none rests on its rows)" : reached) << " | "
        << (conclusion ? "**yes**" : via_children ? "**yes** (through an inheriting erratum)" : "no") << " | "
        << cell(json(m.smallest)) << " |\n";
   }
@@ -347,7 +457,43 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
                             (out / "figures" / "errata.svg").string() + "'";
     if (std::system(cmd.c_str()) == 0) md << "\\image html errata.svg\n\n";
   }
-  return {md.str() + search_md.str()};
+  // conclusions.json and the register that opens audit.md.
+  json cj = json::array();
+  std::ostringstream reg;
+  reg << "## The thesis's conclusions\n\n"
+         "Every conclusion of Chapters 5 and 6, in the project's words, with where the thesis states it, the rows "
+         "it rests on and whether it holds as printed and once every erratum is corrected (computed from those "
+         "rows' verdicts and the errata's recomputed impact; undetermined where a row depends on an input the "
+         "thesis does not state). Machine-readable: `conclusions.json`.\n\n"
+         "| conclusion | stated in | rests on | holds as printed | holds corrected | errata reaching it |\n"
+         "|---|---|---|---|---|---|\n";
+  std::size_t same = 0;
+  for (const auto& c : conclusions) {
+    auto as_json = [](Truth t) { return t ? json(*t) : json(nullptr); };
+    cj.push_back({{"id", c.id},
+                  {"section", c.section},
+                  {"paragraph", c.paragraph},
+                  {"quote_span", {{"start", c.start}, {"words", c.words}, {"sha1", c.sha1}}},
+                  {"statement", c.statement},
+                  {"rows", c.rows},
+                  {"holds_as_printed", as_json(c.printed)},
+                  {"holds_corrected", as_json(c.corrected)},
+                  {"errata", errata_reaching[c.id]}});
+    same += c.printed == c.corrected ? 1 : 0;
+    std::string rows, errata;
+    for (const auto& k : c.rows) {
+      const std::string key = !k.empty() && k.front() == '!' ? k.substr(1) : k;
+      rows += (rows.empty() ? "" : ", ") + std::string(key == k ? "" : "not ") + "\\ref audit-" + doxygen_label(key) +
+              " \"" + key + "\"";
+    }
+    for (const auto& e : errata_reaching[c.id]) errata += (errata.empty() ? "" : ", ") + e;
+    reg << "| `" << c.id << "`: " << cell(json(c.statement)) << " | Section " << c.section << ", paragraph "
+        << c.paragraph << " | " << rows << " | " << truth_text(c.printed) << " | " << truth_text(c.corrected)
+        << " | " << (errata.empty() ? "—" : errata) << " |\n";
+  }
+  reg << "\n" << conclusions.size() << " conclusions; " << same << " have the same outcome as printed and corrected.\n";
+  std::ofstream(out / "conclusions.json") << cj.dump(2) << '\n';
+  return {md.str() + search_md.str(), reg.str()};
 }
 
 // A Doxygen label from an id: letters, digits, '_' and '-' kept, anything else becomes '_'
@@ -437,7 +583,7 @@ std::string findings_table(const json& all) {
 int main(int argc, char** argv) try {
   fs::path ledger_dir = WALTERS_LEDGER_DIR, out = WALTERS_DEFAULT_AUDIT_DIR,
            errata = WALTERS_ERRATA_MD, items_file = WALTERS_ITEMS_TSV,
-           kinds_file = WALTERS_ERRATA_TSV;
+           kinds_file = WALTERS_ERRATA_TSV, conclusions_file = WALTERS_CONCLUSIONS_TSV;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--ledger") ledger_dir = argv[i + 1];
@@ -445,6 +591,7 @@ int main(int argc, char** argv) try {
     else if (flag == "--errata") errata = argv[i + 1];
     else if (flag == "--items") items_file = argv[i + 1];
     else if (flag == "--errata-kinds") kinds_file = argv[i + 1];
+    else if (flag == "--conclusions") conclusions_file = argv[i + 1];
     else throw std::invalid_argument("unknown option " + flag);
   }
 
@@ -508,7 +655,7 @@ int main(int argc, char** argv) try {
   }
 
   fs::create_directories(out);
-  const ErrataSummary errata_summary = errata_and_rules(all, errata, kinds_file, out, problems);
+  const ErrataSummary errata_summary = errata_and_rules(all, errata, kinds_file, conclusions_file, out, problems);
   by_section.clear(); // again, with the claim citations added by errata_and_rules
   for (std::size_t i = 0; i < ledger.size(); ++i)
     by_section[section_of(ledger[i].source, item_section)].push_back(all[i]);
@@ -521,7 +668,8 @@ int main(int argc, char** argv) try {
      << ledger.size() << " ledger rows (validation/ledger/); machine-readable twin: `audit.json`. "
         "Each row has an anchor named after its key; erratum ids link to \\ref errata. Tolerances are half a unit in the last "
         "printed digit unless the note says otherwise.\n\n"
-     << verdict_counts(all) << errata_summary.markdown << findings_table(all);
+     << errata_summary.register_md << "\n## Rows by verdict\n\n" << verdict_counts(all) << errata_summary.markdown
+     << findings_table(all);
   for (const auto& [section, rows] : by_section) {
     // Five columns (readable at laptop width); each row carries a stable anchor named after
     // its key and links its erratum (anchors: see doxygen_label()).
