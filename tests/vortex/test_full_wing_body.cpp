@@ -24,8 +24,8 @@ BOOST_AUTO_TEST_CASE(distances_match_the_vortex_positions) {
 }
 
 BOOST_AUTO_TEST_CASE(printed_equations_against_the_direct_sum) {
-  // Finding recorded in docs/errata.md (E-VORTEX-EQ3.33-SIGN): the printed dz/dx agrees with
-  // the direct sum, the printed dy/dx and (3.33)-(3.34) are its exact negatives.
+  // With theta counter-clockwise (the library's direct sum) the printed dz/dx agrees, the printed
+  // dy/dx and (3.33)-(3.34) are its exact negatives (docs/errata.md, E-VORTEX-VI-U1-SIGN).
   for (double a : {1.2, 1.5, 3.0})
     for (double th : {-0.6, 0.1, 1.0})
       for (double x : {0.0, 5.0}) {
@@ -34,6 +34,21 @@ BOOST_AUTO_TEST_CASE(printed_equations_against_the_direct_sum) {
         BOOST_TEST(p.dz == d.dz, tt::tolerance(1e-12));
         BOOST_TEST(p.dy == -d.dy, tt::tolerance(1e-12));
         BOOST_TEST(p.dabar == -d.dabar, tt::tolerance(1e-11));
+        BOOST_TEST(p.dtheta == -d.dtheta, tt::tolerance(1e-12));
+      }
+}
+
+BOOST_AUTO_TEST_CASE(printed_equations_with_theta_clockwise) {
+  // Expected: with theta clockwise (z = -a sin theta) the printed state theta is the library's
+  // -theta, so every printed rate equals the direct sum there, d(theta)/dx with its sign reversed.
+  for (double a : {1.2, 1.5, 3.0})
+    for (double th : {-0.6, 0.1, 1.0})
+      for (double x : {0.0, 5.0}) {
+        const auto p = vx::full_wing_rates_printed(0.01, a, th, x);
+        const auto d = vx::full_wing_rates(0.01, a, -th, x);
+        BOOST_TEST(p.dz == d.dz, tt::tolerance(1e-12));
+        BOOST_TEST(p.dy == d.dy, tt::tolerance(1e-12));
+        BOOST_TEST(p.dabar == d.dabar, tt::tolerance(1e-11));
         BOOST_TEST(p.dtheta == -d.dtheta, tt::tolerance(1e-12));
       }
 }

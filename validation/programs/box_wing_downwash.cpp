@@ -151,6 +151,19 @@ int main(int argc, char** argv) {
         },
         b[1], b[0]);
     audit.tried("S5.1.2/APVS/integral", "Eq. (5.4) as printed (cos^2), integrated over psi", -val);
+    // Eq. (5.4) as printed against the same velocity with d = (l_y + y0)/cos(psi), the form (5.3)
+    // has for the ASVS, over the APVS's psi range.
+    double worst = 0.0;
+    for (int i = 0; i <= 20; ++i) {
+      const double p = b[1] + (b[0] - b[1]) * i / 20.0;
+      const double as_printed = dw.induced_velocity_psi(BoxPanel::apvs, p, true);
+      const double derived = dw.induced_velocity_psi(BoxPanel::apvs, p, false);
+      worst = std::max(worst, std::abs(as_printed / derived - 1.0));
+    }
+    audit.claim("S5.1.2/Eq5.4/root", worst < 1e-12, worst, "walters::vortex::BoxWingDownwash::induced_velocity_psi",
+                "largest relative difference of the printed (5.4) from the velocity with d = (l_y + y0)/cos(psi), "
+                "over the APVS's psi range (21 points): " + walters::audit::format_number(worst, 3) +
+                    "; the APVS integral changes by " + walters::audit::format_number(std::abs(std::abs(val) / std::abs(dw.moment_integral(BoxPanel::apvs)) - 1.0), 3));
   }
 
   // ---- systematic reading search of the integrals (issue 13) -------------------------------------

@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
                 "printed M_A_aft = (1/2)[(1/2) rho S_w C_La {...}] is a force (lbf), not a moment; the project multiplies by l_w like M_A and M_C");
     mg::MaglevState x;
     const double no_t = mg::rigid_body_rates(p, x, {}, {}, false).u;
-    audit.impact({"E-MAGLEV-TERMS", "Eq3.76/X-trim-without-T", "u-dot at trim (ft/s^2)", no_t,
+    audit.impact({"E-MAGLEV-376-THRUST", "Eq3.76/X-trim-without-T", "u-dot at trim (ft/s^2)", no_t,
                   mg::rigid_body_rates(p, x, {}, {}, true).u, false,
                   "without T the vehicle decelerates; with T_0 = (D_A + D_M)/n_P it trims. The thesis's maglev "
                   "parameters are not stated, so its figures cannot be recomputed with the printed equations"});

@@ -114,9 +114,20 @@ int main(int argc, char** argv) {
     x0 << sf.u0, 0, 0, 0, 0, 0;
     const double res = nonlinear_rates(body, cable, in.k_nominal, x0, printed_trim, g)(1);
     const double res_ok = nonlinear_rates(body, cable, in.k_nominal, x0, correct, g)(1);
+    // Conventions weighed before the sign erratum: the cable angle measured the other way (gamma
+    // -> -gamma in the trim condition and in (3.66) together), and z up instead of down (every
+    // z-quantity of both printed equations changes sign together, so their mg terms keep opposite
+    // signs and w_dot stays 2g in magnitude).
+    const Cable reversed{cable.F, -cable.gamma};
+    Loads printed_reversed = correct;
+    printed_reversed.Z = body.m * g - reversed.F * std::sin(reversed.gamma);
+    const double res_gamma = nonlinear_rates(body, reversed, in.k_nominal, x0, printed_reversed, g)(1);
     audit.claim("S3.3.1/trim/printed", std::abs(res) < 1e-9, res, "walters::towed::nonlinear_rates",
                 "with the printed Z trim condition (-mg) Eq. (3.66) leaves w_dot = " + fmt(res, 5) +
-                    " m/s^2 (= 2g) at trim; with +mg (walters::towed::trim_loads) " + fmt(res_ok, 3));
+                    " m/s^2 (= 2g) at trim; with +mg (walters::towed::trim_loads) " + fmt(res_ok, 3) +
+                    ". Other conventions: the cable angle measured the other way leaves " + fmt(res_gamma, 5) +
+                    " m/s^2; z up changes the sign of both printed mg terms together (-2g): no convention "
+                    "consistent with both printed equations reproduces the trim");
   }
   const StateSpace hand = towed_state_space(body, sf, aero.d, in.k_nominal);
   {

@@ -288,9 +288,8 @@ int main(int argc, char** argv) {
   const StateSpace ps = towed_state_space(body, pf, p, k);
   const std::string f_ss = "walters::towed::towed_state_space";
   const std::string from_printed = "Eq. (3.75) assembled from the printed derivatives, D_v = 168, k = 2742";
-  const std::string note = "Eq. (3.75) from the computed derivatives (exact geometry), k = 2742 N m; "
-                           "a tolerance of 1e-9 |printed| guards against floating-point ties";
-  auto guard = [&](const std::string& key) { return 1e-9 * std::abs(printed(key)); };
+  const std::string note = "Eq. (3.75) from the computed derivatives (exact geometry), k = 2742 N m";
+  auto guard = [](const std::string&) { return 0.0; }; // ties are recorded as ties (Session::compare)
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
       const std::string key = "S5.2.1/A/" + std::to_string(i + 1) + std::to_string(j + 1);
@@ -305,8 +304,6 @@ int main(int argc, char** argv) {
                                                        std::to_string(j + 2) + " from the printed derivatives",
                       shifted);
       }
-      if (i == 3 && j == 4)
-        audit.tried(key, "a45 = -k/B_A = -1713.75 truncated to one decimal (a tie: either rounding prints it)", trunc_to(s.A(i, j), 1));
       audit.explain(key, "E-TOWED-FROM-PRINTED", from_printed, ps.A(i, j));
       if (i == 5 && j == 4)
         audit.tried(key, "printed a65 formula without k, from the printed derivatives",
@@ -325,6 +322,23 @@ int main(int argc, char** argv) {
       audit.tried(k2, "from the printed derivatives (M_xi/B = +329, M_Axi/B = -329)", ps.B(i, 1));
       audit.tried(k2, "from the printed derivatives with the sign of xi reversed", -ps.B(i, 1));
     }
+  }
+  {
+    // Sign of the printed xi column against Eq. (3.75) from the printed M_xi/B and M_Axi/B. Both
+    // senses of xi were weighed: reversing xi reverses the column and both derivatives together,
+    // so no sense makes the printed column agree with the printed derivatives.
+    int agree = 0, nonzero = 0;
+    for (int i = 0; i < 6; ++i) {
+      const double from_printed = ps.B(i, 1);
+      if (from_printed == 0.0) continue;
+      ++nonzero;
+      agree += (printed("S5.2.1/B/" + std::to_string(i + 1) + "2") > 0) == (from_printed > 0) ? 1 : 0;
+    }
+    audit.claim("S5.2.1/B/xi-sign", agree == nonzero, agree, f_ss,
+                std::to_string(agree) + " of the " + std::to_string(nonzero) +
+                    " non-zero entries of the printed xi column have the sign Eq. (3.75) gives from the printed "
+                    "M_xi/B = +329, M_Axi/B = -329; reversing the sense of xi reverses the column and both "
+                    "derivatives together, so neither sense reconciles them");
   }
   for (int i = 0; i < 6; ++i) {
     const std::string key = "S5.2.1/L/" + std::to_string(i + 1);

@@ -102,6 +102,7 @@ nlohmann::ordered_json to_json(const Record& r) {
     j["search"] = {{"tried", r.search->tried}, {"near", r.search->near}, {"hits", r.search->hits}};
   else
     j["search"] = nullptr;
+  j["tie"] = r.tie;
   j["basis"] = r.basis.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.basis);
   if (r.quote_span)
     j["quote_span"] = {{"start", r.quote_span->start},     {"words", r.quote_span->words},
@@ -235,26 +236,59 @@ Record& Session::fresh(const std::string& key) {
   return r;
 }
 
+namespace {
+// Half a unit from the print to the 12 significant digits of the evaluation: a rounding tie.
+bool rounding_tie(double value, const std::string& printed) {
+  return std::abs(std::abs(value - printed_value(printed)) - half_unit_tolerance(printed)) <=
+         1e-12 * std::max(1.0, std::abs(value));
+}
+
+// A reading matches the print within the row's tolerance, or as a rounding tie (labelled so).
+bool reading_matches(const Record& r, double value, std::string& label) {
+  if (!r.row.printed) return false;
+  if (std::abs(value - printed_value(*r.row.printed)) <= r.tolerance.value_or(0.0)) return true;
+  if (!rounding_tie(value, *r.row.printed)) return false;
+  label += " (a rounding tie: exactly half a unit from the print, which is one of its two roundings)";
+  return true;
+}
+} // namespace
+
 Record& Session::compare(const std::string& key, double computed, const std::string& function,
                          const std::string& note, double extra_tolerance) {
   Record& r = fresh(key);
   if (!r.row.printed) throw std::logic_error(key + ": compare() needs a printed value");
   r.computed = computed;
-  r.tolerance = half_unit_tolerance(*r.row.printed) + extra_tolerance;
-  r.verdict = std::abs(computed - printed_value(*r.row.printed)) <= *r.tolerance
-                  ? "reproduced"
-                  : "not-reproduced";
+  const double half = half_unit_tolerance(*r.row.printed), print = printed_value(*r.row.printed);
+  r.tolerance = half + extra_tolerance;
+  const double off = std::abs(computed - print);
+  r.verdict = off <= *r.tolerance ? "reproduced" : "not-reproduced";
   r.function = function;
   r.note = note;
+  // A rounding tie: the value lies exactly half a unit from the print (to the 12 significant
+  // digits of its evaluation), so the print is one of its two roundings. Recorded with both
+  // readings; the half unit is inside the tolerance, so no widening is needed.
+  if (extra_tolerance == 0.0 && rounding_tie(computed, *r.row.printed)) {
+    r.tie = true;
+    r.verdict = "reproduced";
+    const double other = print + (computed > print ? 2.0 : -2.0) * half;
+    const bool towards_zero = std::abs(print) < std::abs(other);
+    r.variants.push_back({std::string("rounding tie: rounded half ") + (towards_zero ? "towards zero (as truncation)" : "away from zero"),
+                          print, true, ""});
+    r.variants.push_back({std::string("rounding tie: rounded half ") + (towards_zero ? "away from zero" : "towards zero (as truncation)"),
+                          other, false, ""});
+    r.note += (r.note.empty() ? "" : "; ") + std::string("a rounding tie: the value is exactly half a unit from the print, which is its rounding half ") +
+              (towards_zero ? "towards zero (the other rounding prints " : "away from zero (the other rounding prints ") +
+              format_number(other, 12) + ")";
+  }
   return r;
 }
 
 Record& Session::explain(const std::string& key, const std::string& erratum_id,
                          const std::string& label, double variant_value) {
   Record& r = records_.at(key);
-  const bool matches =
-      std::abs(variant_value - printed_value(*r.row.printed)) <= r.tolerance.value_or(0.0);
-  r.variants.push_back({label, variant_value, matches, ""});
+  std::string text = label;
+  const bool matches = reading_matches(r, variant_value, text);
+  r.variants.push_back({text, variant_value, matches, ""});
   if (matches && r.verdict == "not-reproduced") {
     r.verdict = "erratum";
     r.erratum = erratum_id;
@@ -265,9 +299,9 @@ Record& Session::explain(const std::string& key, const std::string& erratum_id,
 Record& Session::tried(const std::string& key, const std::string& label, double variant_value,
                        const std::string& rejected_because) {
   Record& r = records_.at(key);
-  const bool matches = r.row.printed && std::abs(variant_value - printed_value(*r.row.printed)) <=
-                                            r.tolerance.value_or(0.0);
-  r.variants.push_back({label, variant_value, matches, matches ? rejected_because : std::string()});
+  std::string text = label;
+  const bool matches = reading_matches(r, variant_value, text);
+  r.variants.push_back({text, variant_value, matches, matches ? rejected_because : std::string()});
   return r;
 }
 

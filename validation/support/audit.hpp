@@ -108,6 +108,9 @@ struct Record {
   std::string basis;
   /// Claims only: where the thesis states what the row tests.
   std::optional<QuoteSpan> quote_span;
+  /// The computed value lies exactly half a unit from the print: a rounding tie, recorded
+  /// with both roundings as variants.
+  bool tie{};
 };
 
 nlohmann::ordered_json to_json(const Record& record);
@@ -154,7 +157,8 @@ public:
 
   /// Compares `computed` with the printed value: `reproduced` within half a unit of the last
   /// printed digit plus `extra_tolerance` (the propagated rounding of printed inputs; say so in
-  /// `note`), else `not-reproduced`.
+  /// `note`), else `not-reproduced`. A value exactly half a unit away is a rounding tie
+  /// (Record::tie), recorded with both roundings.
   Record& compare(const std::string& key, double computed, const std::string& function,
                   const std::string& note, double extra_tolerance = 0.0);
 

@@ -541,6 +541,10 @@ std::string verdict_counts(const json& all) {
   }
   if (n.count("missing")) md << "| (no record) | " << n["missing"].first + n["missing"].second << " | | |\n";
   for (const auto& v : {"finding-holds", "finding-fails"}) findings += n[v].first + n[v].second;
+  std::string ties;
+  for (const auto& r : all)
+    if (r.contains("tie") && r.at("tie").is_boolean() && r.at("tie").get<bool>())
+      ties += (ties.empty() ? "" : ", ") + ("`" + r.at("key").get<std::string>() + "`");
   md << "\n" << thesis << " rows test the thesis; " << not_as_printed
      << " of them do not hold as printed (erratum, not-reproduced, claim-fails), " << explained
      << " of those with an erratum that explains or checks them. " << findings
@@ -548,6 +552,9 @@ std::string verdict_counts(const json& all) {
      << ", finding-fails " << n["finding-fails"].first + n["finding-fails"].second
      << "): checks of things the thesis does not state, listed apart under Findings and never counted "
         "among the thesis's failures.\n";
+  if (!ties.empty())
+    md << "\nRounding ties (the value lies exactly half a unit from the print, which is one of its two "
+          "roundings; both are recorded as variants): " << ties << ".\n";
   return md.str();
 }
 

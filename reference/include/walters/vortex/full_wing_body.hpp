@@ -9,8 +9,9 @@
 /// the two centre images cancel. The subject vortex feels its own image (\f$\Gamma_1\f$, distance
 /// \f$d_1\f$), the other vortex's image (\f$\Gamma_2\f$, \f$d_2\f$) and the other vortex
 /// (\f$\Gamma_3\f$, \f$d_3\f$). Lengths are scaled by R, \f$\nu = \Gamma_0/(4\pi R V_\infty)\f$.
-/// Which printed signs agree with the direct sum is established in the audit
-/// (E-VORTEX-EQ3.33-SIGN); derivation: \ref derivation_vortex_paths.
+/// The printed equations take θ clockwise (from +y towards −z, the sense of the half-wing θ):
+/// evaluated at θ they describe the vortex at \f$z = -a\sin\theta\f$ (E-VORTEX-VI-U1-SIGN);
+/// derivation: \ref derivation_vortex_paths.
 
 namespace walters::vortex {
 
@@ -62,7 +63,8 @@ struct PathRates {
 /// \f$ \bar a\, d\theta/d\bar x = -\bar v\sin\theta + \bar w\cos\theta \f$. The result is
 /// \f[ \frac{d\bar a}{d\bar x} = \bar u_2\sin(\theta-\phi) - \bar u_3\sin\theta,\qquad
 ///     \frac{d\theta}{d\bar x} = -\frac{1}{\bar a}\bigl(\bar u_1 - \bar u_2\cos(\theta-\phi) + \bar u_3\cos\theta\bigr), \f]
-/// i.e. (3.33)–(3.34) with the opposite sign (see E-VORTEX-EQ3.33-SIGN).
+/// i.e. (3.33)–(3.34) with θ counter-clockwise; the printed forms, with θ clockwise, equal these
+/// rates at −θ with the sign of dθ/dx̄ reversed (E-VORTEX-VI-U1-SIGN).
 ///
 /// \thesiseq{3.33}
 /// \thesiseq{3.34}
