@@ -77,6 +77,7 @@ inline Table maglev_table() {
       {"walters::maglev::iso2631_wk", "ISO 2631-1 Annex A", {"f_hz must be finite and >= 0", "got -1"}, [] { (void)mg::iso2631_wk(-1.0); }},
       {"walters::maglev::iso2631_wk", "ISO 2631-1 Annex A", {"f_hz", "got nan"}, [=] { (void)mg::iso2631_wk(nan); }},
       {"walters::maglev::iso2631_wk", "ISO 2631-1 Annex A", {"f_hz", "got inf"}, [=] { (void)mg::iso2631_wk(inf); }},
+      {"walters::maglev::iso2631_wd", "ISO 2631-1 Annex A", {"f_hz must be finite and >= 0", "got -1"}, [] { (void)mg::iso2631_wd(-1.0); }},
   };
   const auto fuzz_p = [=](Fuzz& f) {
     auto q = p;
@@ -124,6 +125,7 @@ inline Table maglev_table() {
       {"walters::maglev::surface_contribution", [](Fuzz& f, Result& r) {
          const auto fm = mg::surface_contribution(f.d(0.0024), f.d(500.0), f.d(10.0), f.d(4.0), f.d(100.0), f.d(3.0), f.i(1), f.d(0.1)); r(fm.force), r(fm.moment); }},
       {"walters::maglev::iso2631_wk", [](Fuzz& f, Result& r) { r(mg::iso2631_wk(f.d(5.0))); }},
+      {"walters::maglev::iso2631_wd", [](Fuzz& f, Result& r) { r(mg::iso2631_wd(f.d(2.0))); }},
   };
   return t;
 }

@@ -19,6 +19,7 @@
 #include "probes_core.hpp"
 #include "probes_linalg.hpp"
 #include "probes_maglev.hpp"
+#include "probes_ride.hpp"
 #include "probes_towed.hpp"
 #include "probes_vortex.hpp"
 
@@ -45,7 +46,7 @@ const std::vector<wa::Table>& tables() {
                                              wa::annular_table(), wa::vortex_table(),
                                              wa::control_table(), wa::control_robust_table(),
                                              wa::towed_table(),   wa::maglev_table(),
-                                             wa::linalg_table()};
+                                             wa::linalg_table(),  wa::ride_table()};
   return all;
 }
 
@@ -325,6 +326,7 @@ BOOST_AUTO_TEST_CASE(control_robust) { run_probes("control_robust"); }
 BOOST_AUTO_TEST_CASE(towed) { run_probes("towed"); }
 BOOST_AUTO_TEST_CASE(maglev) { run_probes("maglev"); }
 BOOST_AUTO_TEST_CASE(linalg) { run_probes("linalg"); }
+BOOST_AUTO_TEST_CASE(ride) { run_probes("ride"); }
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_CASE(parser_finds_known_declarations) {

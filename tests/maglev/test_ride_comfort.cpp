@@ -59,4 +59,24 @@ BOOST_AUTO_TEST_CASE(high_frequency_asymptote) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(wd_filter_and_table_3) {
+  // W_d (horizontal): the 6-state filter against the Annex A factors, and both against the
+  // W_d column of ISO 2631-1:1997 Table 3 (factor x 1000), tolerance 1 % as for W_k.
+  const auto f = mg::iso2631_wd_filter();
+  BOOST_TEST(f.A.rows() == 6);
+  BOOST_TEST(f.D(0, 0) == 0.0);
+  Eigen::VectorXd hz = walters::control::logspace_omega(0.05, 200.0, 60);
+  const auto fr = walters::control::frequency_response(f.A, f.B, f.C, f.D, 2.0 * std::numbers::pi * hz);
+  for (Eigen::Index i = 0; i < hz.size(); ++i)
+    BOOST_TEST(std::abs(fr.values[i](0, 0) - mg::iso2631_wd(hz(i))) <= 1e-10 * std::abs(mg::iso2631_wd(hz(i))));
+  struct Row { double f, wd1000; };
+  const Row rows[] = {{0.5, 853}, {1.0, 1011}, {2.0, 890}, {4.0, 512}, {8.0, 253}, {16.0, 125}, {31.5, 63.2}, {80.0, 21.1}};
+  for (const Row& r : rows) {
+    const double computed = 1000.0 * std::abs(mg::iso2631_wd(r.f));
+    BOOST_TEST(std::abs(computed - r.wd1000) <= 0.01 * r.wd1000, "f = " << r.f << " Hz: " << computed);
+  }
+  BOOST_TEST(std::isfinite(std::abs(mg::iso2631_wd(1e300))));
+  BOOST_CHECK_THROW((void)mg::iso2631_wd(-1.0), walters::domain_error);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

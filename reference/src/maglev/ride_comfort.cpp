@@ -40,6 +40,33 @@ control::StateSpace series(const control::StateSpace& g1, const control::StateSp
 }
 } // namespace
 
+std::complex<double> iso2631_wd(double f_hz) {
+  check::non_negative("ISO 2631-1 Annex A", "f_hz", f_hz);
+  // ISO 2631-1:1997 Table A.2, weighting W_d: f3 = f4 = 2 Hz, Q4 = 0.63, no upward step.
+  const double w1 = two_pi * f1, w2 = two_pi * f2, w3 = two_pi * 2.0, w4 = two_pi * 2.0;
+  const double w = two_pi * f_hz;
+  if (w <= 1.0) {
+    const std::complex<double> s(0.0, w);
+    const auto hh = s * s / (s * s + w1 / q12 * s + w1 * w1);
+    const auto hl = w2 * w2 / (s * s + w2 / q12 * s + w2 * w2);
+    const auto ht = (1.0 + s / w3) / (1.0 + s / (q4 * w4) + s * s / (w4 * w4));
+    return hh * hl * ht;
+  }
+  const std::complex<double> z(0.0, -1.0 / w); // z = 1/s, as for W_k
+  const auto hh = 1.0 / (1.0 + w1 / q12 * z + w1 * w1 * z * z);
+  const auto hl = w2 * w2 * z * z / (1.0 + w2 / q12 * z + w2 * w2 * z * z);
+  const auto ht = (z * z + z / w3) / (z * z + z / (q4 * w4) + 1.0 / (w4 * w4));
+  return hh * hl * ht;
+}
+
+control::StateSpace iso2631_wd_filter() {
+  const double w1 = two_pi * f1, w2 = two_pi * f2, w3 = two_pi * 2.0, w4 = two_pi * 2.0;
+  const auto hl = biquad(0.0, 0.0, w2 * w2, w2 / q12, w2 * w2);
+  const auto hh = biquad(1.0, 0.0, 0.0, w1 / q12, w1 * w1);
+  const auto ht = biquad(0.0, w4 * w4 / w3, w4 * w4, w4 / q4, w4 * w4);
+  return series(series(hl, hh), ht);
+}
+
 std::complex<double> iso2631_wk(double f_hz) {
   check::non_negative("ISO 2631-1 Annex A", "f_hz", f_hz);
   const double w1 = two_pi * f1, w2 = two_pi * f2, w3 = two_pi * f3, w4 = two_pi * f4, w5 = two_pi * f5,

@@ -12,8 +12,10 @@
 /// the parameters of its Table A.1 and overall gain \f$K = 1\f$; for \f$W_k\f$:
 /// \f$f_1 = 0.4\f$ Hz, \f$f_2 = 100\f$ Hz, \f$Q_1 = Q_2 = 1/\sqrt2\f$, \f$f_3 = f_4 = 12.5\f$ Hz,
 /// \f$Q_4 = 0.63\f$, \f$f_5 = 2.37\f$ Hz, \f$Q_5 = 0.91\f$, \f$f_6 = 3.35\f$ Hz, \f$Q_6 = 0.91\f$
-/// (the same values appear in ISO 8041). Derivation: \ref derivation_robust_control. Tests:
-/// tests/maglev/test_ride_comfort.cpp.
+/// (the same values appear in ISO 8041); for \f$W_d\f$ (horizontal, x- and y-axis, Table A.2):
+/// \f$f_1 = 0.4\f$ Hz, \f$f_2 = 100\f$ Hz, \f$f_3 = f_4 = 2\f$ Hz, \f$Q_4 = 0.63\f$ and no
+/// upward step (\f$H_s = 1\f$). Derivation: \ref derivation_robust_control,
+/// \ref derivation_ride_quality. Tests: tests/maglev/test_ride_comfort.cpp.
 
 #include "walters/control/state_space.hpp"
 
@@ -33,5 +35,18 @@ namespace walters::maglev {
 ///
 /// \return the filter, strictly proper (\f$D = 0\f$).
 [[nodiscard]] control::StateSpace iso2631_wk_filter();
+
+/// \f$W_d(j2\pi f)\f$ (horizontal whole-body vibration) from the factors of ISO 2631-1 Annex A.
+///
+/// \param f_hz frequency \f$f \ge 0\f$, Hz.
+/// \return the complex weighting (dimensionless).
+/// \throws walters::domain_error for a negative or non-finite frequency.
+[[nodiscard]] std::complex<double> iso2631_wd(double f_hz);
+
+/// \f$W_d\f$ as a 6-state filter (band limitation and transition in series, controllable
+/// canonical form), strictly proper.
+///
+/// \return the filter.
+[[nodiscard]] control::StateSpace iso2631_wd_filter();
 
 } // namespace walters::maglev
