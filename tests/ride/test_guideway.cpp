@@ -60,10 +60,11 @@ BOOST_AUTO_TEST_CASE(span_shapes_and_harmonics) {
   double ms = c[0] * c[0];
   for (std::size_t k = 1; k < c.size(); ++k) ms += c[k] * c[k] / 2.0;
   BOOST_TEST(ms == 256.0 / 25.0 * 31.0 / 630.0, boost::test_tools::tolerance(1e-12));
-  // f(0) = c0 + sum c_k = 0.
+  // f(0) = c0 + sum c_k = 0: the partial sum to K leaves minus the tail, which for
+  // c_k ~ -(16/5)/(pi^2 k^2) is 16/(5 pi^2 K) to relative O(1/K).
   double f0 = 0.0;
   for (double ck : c) f0 += ck;
-  BOOST_TEST(std::abs(f0) <= 1e-10);
+  BOOST_TEST(f0 == 16.0 / (5.0 * pi * pi * 4000.0), boost::test_tools::tolerance(1e-3));
   BOOST_CHECK_THROW((void)rd::span_deflection_harmonics(rd::SpanShape::uniform_load_beam, 0), walters::domain_error);
   BOOST_CHECK_THROW((void)rd::span_deflection(static_cast<rd::SpanShape>(7), 0.1), walters::domain_error);
 }

@@ -4,8 +4,9 @@
 // without the bending surface, and the Section 6.2 LQG, LQG/LTR and H-infinity designs). RMS
 // values of the states, the controls and the accelerations at front, centre and rear come from
 // the Lyapunov equation with the shaping filters appended to the closed loop; ISO 2631-1 W_k
-// weighting gives the comfort band; a seeded time simulation (the non-linear maglev equations
-// and the linear towed model) confirms the covariance results within their sampling error.
+// weighting gives the comfort band; a seeded time simulation (the non-linear maglev equations by
+// exponential Euler, the linear towed model exactly discretised) confirms the covariance results
+// within their sampling error.
 //
 // Every disturbance input is a choice of this project (the thesis gives none): `ride_choices`
 // below, justified in derivations/ride_quality.md, with a sensitivity sweep. Ledger:
@@ -27,7 +28,7 @@
 #include "walters/ride/guideway.hpp"
 #include "walters/towed/modal_control.hpp"
 
-#include <boost/numeric/odeint.hpp>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
@@ -72,8 +73,8 @@ constexpr double gust_ft_s = 10.0;
 constexpr double gust_gradient_ft = 100.0;
 // Simulation: seed, length, step, batches for the sampling error.
 constexpr unsigned seed = 20261219u;
-constexpr double sim_maglev_s = 40.0;
-constexpr double sim_towed_s = 40.0;
+constexpr double sim_maglev_s = 60.0;
+constexpr double sim_towed_s = 600.0; // the towed gust filter's time constant L_w/V is 3 s
 constexpr int batches = 20;
 } // namespace ride_choices
 
@@ -261,6 +262,14 @@ LinearStep zoh(const MatrixXd& a, const MatrixXd& b, double h) {
   return {z.Phi, z.Gamma};
 }
 
+// A draw from N(0, X) for a covariance X that may be singular (eigen-decomposition).
+VectorXd gaussian_draw(const MatrixXd& x, std::mt19937_64& rng, std::normal_distribution<double>& normal) {
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> es(x);
+  VectorXd e(x.rows());
+  for (Eigen::Index i = 0; i < x.rows(); ++i) e(i) = normal(rng) * std::sqrt(std::max(es.eigenvalues()(i), 0.0));
+  return es.eigenvectors() * e;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -409,11 +418,13 @@ int main(int argc, char** argv) {
       const Result& no = mres[static_cast<std::size_t>(1 + i)];
       const Result& with = mres[static_cast<std::size_t>(5 + i)];
       const bool bode = with.peak_z_db < no.peak_z_db, rms = with.worst_wk < no.worst_wk;
-      audit.claim(std::string("S4.2/ride/bode-and-rms-agree/") + names[i], bode == rms, with.worst_wk / no.worst_wk,
-                  "walters::ride::covariance_response",
-                  "project check of Section 4.2's method: the Bode judgement (alpha_B lowers ||z/z_T||inf: " + fmt(no.peak_z_db) + " -> " +
-                      fmt(with.peak_z_db) + " dB, " + (bode ? "better" : "worse") + ") and the W_k rms judgement (" + fmt(no.worst_wk) +
-                      " -> " + fmt(with.worst_wk) + " m/s^2, " + (rms ? "better" : "worse") + ") agree; value: W_k ratio with/without");
+      audit.finding(std::string("S4.2/ride/bode-and-rms-agree/") + names[i], bode == rms, with.worst_wk / no.worst_wk,
+                    "walters::ride::covariance_response",
+                    "the Bode judgement (alpha_B lowers ||z/z_T||inf: " + fmt(no.peak_z_db) + " -> " + fmt(with.peak_z_db) + " dB, " +
+                        (bode ? "better" : "worse") + ") and the W_k rms judgement (" + fmt(no.worst_wk) + " -> " + fmt(with.worst_wk) +
+                        " m/s^2, " + (rms ? "better" : "worse") + ") agree; value: W_k ratio with/without",
+                    "Section 4.2 judges ride quality by Bode plots instead of simulating the disturbances; the project tests "
+                    "whether that judgement of the bending surface agrees with the ISO 2631-1 weighted RMS under modelled disturbances");
     }
   }
 
@@ -521,7 +532,6 @@ int main(int argc, char** argv) {
   }
 
   // ========================================================================= simulation
-  namespace ode = boost::numeric::odeint;
   std::mt19937_64 rng(ride_choices::seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   int sim_ok = 0, sim_total = 0;
@@ -540,59 +550,43 @@ int main(int argc, char** argv) {
     sim_ok += ok;
     sim_text += name + ": " + note;
   };
-  // Maglev: the non-linear longitudinal equations with the linear controller; the controller
-  // and the shaping filters advance exactly over each step with their inputs held (ZOH), the
-  // plant by RK4 with the control and the disturbances held.
+  // Maglev: the non-linear longitudinal equations (3.77), (3.78), (3.88)-(3.91) closed by the
+  // linear controller, with the shaping filters. The loop is split into its linearisation F and
+  // the non-linear remainder r = f(x) - (A x + B u + G d) of the plant rates, and advanced by
+  // exponential Euler (exact for the linear part at any stiffness: the LTR and H-infinity
+  // controllers have poles far faster than the plant, which an explicit Runge-Kutta step or a
+  // sampled controller would distort), x+ = Phi x + Psi (Gamma n / sqrt(h) + r(x)),
+  // Phi = e^{Fh}, Psi = int_0^h e^{Ft} dt (Eigen's matrix exponential via zoh_discretise).
   for (const auto& c : mcases) {
     const Loop& l = c.loop;
-    const Eigen::Index np = l.np, nk = l.nk, nf = l.nf;
-    // Step: a tenth of the fastest plant/filter time constant, at most 2 ms.
+    const Eigen::Index np = l.np, n = l.sys.A.rows();
     const double h = 0.002;
-    const LinearStep fs = zoh(mfilt.A, mfilt.B, h);
-    const LinearStep ks = zoh(l.controller.A, l.controller.B, h);
+    const ctl::StateSpace dist_only = inputs_only(l.sys, 0, l.nin_f);
+    const LinearStep step = zoh(dist_only.A, MatrixXd::Identity(n, n), h);
+    const MatrixXd psi_gamma = step.gamma * dist_only.B;
     const auto model = c.flexible ? mg::MaglevModel::flexible : mg::MaglevModel::rigid;
-    using state_t = std::vector<double>;
-    state_t x(c.trim.data(), c.trim.data() + np);
-    VectorXd xk = VectorXd::Zero(nk), xf = VectorXd::Zero(nf);
-    // Start the filters in their stationary distribution (no transient to discard).
-    {
-      const auto cf = rd::covariance_response({mfilt.A, mfilt.B, MatrixXd::Identity(nf, nf), MatrixXd::Zero(nf, 2)}, MatrixXd::Identity(2, 2));
-      Eigen::LLT<MatrixXd> llt(cf.state);
-      VectorXd e(nf);
-      for (Eigen::Index i = 0; i < nf; ++i) e(i) = normal(rng);
-      xf = llt.matrixL() * e;
-    }
-    VectorXd u(l.u_c.rows()), dist(2);
-    auto rhs = [&](const state_t& xs, state_t& dx, double) {
-      const VectorXd xv = Eigen::Map<const VectorXd>(xs.data(), np);
-      const VectorXd rr = mg::longitudinal_rates(c.p, model, xv, u, Eigen::Vector2d(dist(0), dist(1)));
-      dx.assign(rr.data(), rr.data() + np);
-    };
-    ode::runge_kutta4<state_t> rk;
+    const MatrixXd cf = MatrixXd(mfilt.C);
+    const Eigen::Index f0 = np + l.nk; // first filter state
+    const auto cs = rd::covariance_response({dist_only.A, dist_only.B, MatrixXd::Identity(n, n), MatrixXd::Zero(n, l.nin_f)},
+                                            MatrixXd::Identity(l.nin_f, l.nin_f));
+    VectorXd x = gaussian_draw(cs.state, rng, normal); // start in the linear loop's stationary state
+    const MatrixXd m = maglev_rates(c.flexible);
     const auto steps = static_cast<std::size_t>(std::llround(ride_choices::sim_maglev_s / h));
-    const auto warm = static_cast<std::size_t>(std::llround(5.0 / h));
     std::vector<VectorXd> samples;
     samples.reserve(steps);
-    const MatrixXd m = maglev_rates(c.flexible);
-    for (std::size_t k = 0; k < warm + steps; ++k) {
-      const VectorXd xv = Eigen::Map<const VectorXd>(x.data(), np) - c.trim;
-      const VectorXd ns = VectorXd::Zero(l.nin_s); // sensor noise: covered by the covariance alone
-      const VectorXd y = l.cy * xv + l.dy * ns;
-      u = l.controller.C * xk + l.controller.D * y;
-      dist = mfilt.C * xf;
-      if (k >= warm) {
-        state_t dx(static_cast<std::size_t>(np));
-        rhs(x, dx, 0.0);
-        const VectorXd xdot = Eigen::Map<const VectorXd>(dx.data(), np);
-        VectorXd out(4);
-        out << xv(0), xv(2), (m * xdot)(0), (m * xdot)(2);
-        samples.push_back(out);
-      }
-      rk.do_step(rhs, x, 0.0, h);
-      if (nk > 0) xk = ks.phi * xk + ks.gamma * y;
-      VectorXd nn(2);
-      nn << normal(rng), normal(rng);
-      xf = fs.phi * xf + fs.gamma * (nn / std::sqrt(h));
+    VectorXd r = VectorXd::Zero(n);
+    for (std::size_t k = 0; k < steps; ++k) {
+      const VectorXd xp = x.head(np);
+      const VectorXd u = l.u_c * x;
+      const VectorXd d = cf * x.segment(f0, l.nf);
+      const VectorXd f = mg::longitudinal_rates(c.p, model, c.trim + xp, u, Eigen::Vector2d(d(0), d(1)));
+      r.head(np) = f - (c.A * xp + c.B * u + c.G * d);
+      VectorXd out(4);
+      out << xp(0), xp(2), (m * f)(0), (m * f)(2);
+      samples.push_back(out);
+      VectorXd nn(l.nin_f);
+      for (Eigen::Index i = 0; i < l.nin_f; ++i) nn(i) = normal(rng);
+      x = step.phi * x + psi_gamma * (nn / std::sqrt(h)) + step.gamma * r;
     }
     const SimStats st = batch_stats(samples, ride_choices::batches);
     // Covariance values of the same outputs (disturbances only, ft and ft/s^2).
@@ -606,16 +600,13 @@ int main(int argc, char** argv) {
   // Towed: the linear model (3.75) with each design, same scheme (exact ZOH of the whole loop
   // with the filter noise held over the step).
   for (const auto& [name, l] : tcases) {
-    const double h = 0.001;
+    const double h = 0.002;
     const ctl::StateSpace dist_only = inputs_only(l.sys, 0, l.nin_f);
     const LinearStep st = zoh(dist_only.A, dist_only.B, h);
     const Eigen::Index n = l.sys.A.rows();
     const auto cs = rd::covariance_response({dist_only.A, dist_only.B, MatrixXd::Identity(n, n), MatrixXd::Zero(n, l.nin_f)},
                                             MatrixXd::Identity(l.nin_f, l.nin_f));
-    Eigen::LLT<MatrixXd> llt(cs.state + 1e-30 * MatrixXd::Identity(n, n));
-    VectorXd e(n);
-    for (Eigen::Index i = 0; i < n; ++i) e(i) = normal(rng);
-    VectorXd x = llt.matrixL() * e;
+    VectorXd x = gaussian_draw(cs.state, rng, normal);
     const ctl::StateSpace out = outputs(l, tm, tn);
     const Eigen::Index nu = l.u_c.rows(), np = l.np;
     const auto steps = static_cast<std::size_t>(std::llround(ride_choices::sim_towed_s / h));
@@ -635,10 +626,12 @@ int main(int argc, char** argv) {
     cv << cov.rms(1), cov.rms(4), cov.rms(np + nu + 0), cov.rms(np + nu + 2);
     record_sim(name, ss, cv, {"w", "delta", "a_front", "a_rear"});
   }
-  audit.claim("S4.2/ride/simulation-confirms-covariance", sim_ok == sim_total, worst_z, "walters::ride::covariance_response",
-              "project check: seeded simulation (" + fmt(ride_choices::sim_maglev_s) + " s maglev non-linear, " + fmt(ride_choices::sim_towed_s) +
+  audit.finding("S4.2/ride/simulation-confirms-covariance", sim_ok == sim_total, worst_z, "walters::ride::covariance_response",
+              "seeded simulation (" + fmt(ride_choices::sim_maglev_s) + " s maglev non-linear, " + fmt(ride_choices::sim_towed_s) +
                   " s towed linear; standard error from " + std::to_string(ride_choices::batches) +
                   " batch means) against the covariance RMS, every design, within 4 standard errors: " + std::to_string(sim_ok) + " of " +
-                  std::to_string(sim_total) + "; value: largest |difference| in standard errors. " + sim_text);
+                  std::to_string(sim_total) + "; value: largest |difference| in standard errors. " + sim_text,
+                "the covariance analysis is the project's; an independent time-domain method, the non-linear maglev equations "
+                "included, must give the same RMS within the sampling error");
   return audit.finish();
 }

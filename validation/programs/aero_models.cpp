@@ -1,0 +1,176 @@
+// Section 6.2's first recommendation carried into the vehicle studies: the lift-curve slopes of
+// the thesis's models (Eq. (3.1) for the Magneplane surfaces, lifting-line theory Eq. (3.59) for
+// the towed body's rings) replaced by the lifting-surface lattices of the library
+// (walters::aero::vortex_lattice, walters::annular::solve_vortex_ring_lattice), and the
+// vehicle conclusions recomputed under each model: aero.model = empirical | lifting-line |
+// vortex-lattice.
+//
+// Maglev: the simulation's lumped slope C_La = 4 (Section 5.1.1) is scaled by the ratio of the
+// area-weighted Table 5.1 surface slopes under the chosen model to those of Eq. (3.1) (the
+// lumping itself is kept). Towed: the ring slopes enter the Section 3.3.1 derivatives directly.
+// Panel counts and convergence are reported. Ledger: validation/ledger/aero_models.tsv.
+
+#include "audit.hpp"
+#include "maglev_inputs.hpp"
+#include "planform_case.hpp"
+#include "section_6_2_designs.hpp"
+#include "towed_inputs.hpp"
+
+#include "walters/aero/lift_curve_slope.hpp"
+#include "walters/aero/monoplane.hpp"
+#include "walters/aero/planform.hpp"
+#include "walters/aero/vortex_lattice.hpp"
+#include "walters/annular/lifting_line.hpp"
+#include "walters/annular/vortex_ring_lattice.hpp"
+#include "walters/control/hinf.hpp"
+#include "walters/towed/modal_control.hpp"
+
+#include <array>
+#include <map>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+using namespace section_6_2;
+namespace aero = walters::aero;
+namespace an = walters::annular;
+namespace mg = walters::maglev;
+namespace tw = walters::towed;
+
+std::string fmt(double v, int digits = 4) { return walters::audit::format_number(v, digits); }
+
+const std::array<std::string, 3> models{"empirical", "lifting-line", "vortex-lattice"};
+
+// Ring lattice levels (chordwise x circumferential); the finest is used.
+const std::array<std::array<int, 2>, 3> ring_levels{{{4, 32}, {8, 64}, {12, 96}}};
+// Planform lattice levels (n x n on the half wing); Richardson from the last two.
+const std::array<int, 2> planform_levels{12, 24};
+
+struct RingSlope {
+  double value = 0, previous = 0; // finest and next-finest lattice (convergence)
+};
+
+RingSlope ring_slope(double aspect_ratio, const std::string& model) {
+  if (model != "vortex-lattice") return {an::lifting_line_lift_curve_slope(aspect_ratio), an::lifting_line_lift_curve_slope(aspect_ratio)};
+  RingSlope r;
+  for (const auto& lv : ring_levels) {
+    r.previous = r.value;
+    r.value = an::solve_vortex_ring_lattice(aspect_ratio, lv[0], lv[1]).lift_curve_slope;
+  }
+  return r;
+}
+
+// Peak of |z/z_T| (dB) of the maglev LQR at bending frequency f, with or without alpha_B.
+double maglev_peak_db(const mg::MaglevParameters& p, const std::map<std::string, double>& v, double f_hz, bool surface) {
+  const Plant pl = maglev_plant(p, f_hz, surface);
+  MatrixXd q, r;
+  maglev_weights(v, pl.B.cols(), q, r);
+  const MatrixXd g = ctl::lqr(pl.A, pl.B, q, r).G;
+  const MatrixXd c = MatrixXd::Identity(1, pl.A.rows());
+  return 20.0 * std::log10(ctl::hinf_norm(pl.A - pl.B * g, pl.E, c, MatrixXd::Zero(1, 1)));
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  walters::audit::Session audit("aero_models", argc, argv);
+
+  // ===================================================================== Magneplane surfaces
+  const walters::cli::PlanformTable geometry(WALTERS_CASES_DIR "/planform.toml");
+  double weighted[3]{};
+  std::string surf_note;
+  double worst_change = 0.0;
+  for (std::size_t i = 0; i < geometry.size(); ++i) {
+    const bool half = geometry.text(i, "mounting") == "half";
+    const double cr = geometry.number(i, "root_chord_ft"), ct = geometry.number(i, "tip_chord_ft"), span = geometry.number(i, "span_ft");
+    const double area = aero::trapezoid_area(cr, ct, span);
+    const double ar = aero::aspect_ratio(span, area, half ? aero::Mounting::half_wing : aero::Mounting::full_wing);
+    const double a31 = aero::lift_curve_slope(ar);
+    const double all = aero::trapezoidal_wing_lift_coefficient(ar, aero::trapezoidal_wing_coefficients(ar, ct / cr, 1.0, 4));
+    const auto pf = aero::unswept_quarter_chord_planform(cr, ct, half ? span : span / 2.0);
+    const auto coarse = aero::vortex_lattice(pf, planform_levels[0], planform_levels[0]);
+    const auto fine = aero::vortex_lattice(pf, planform_levels[1], planform_levels[1]);
+    const double avl = 2.0 * fine.lift_slope - coarse.lift_slope; // first order in 1/n
+    worst_change = std::max(worst_change, std::abs(avl - fine.lift_slope) / avl);
+    weighted[0] += area * a31;
+    weighted[1] += area * all;
+    weighted[2] += area * avl;
+    surf_note += geometry.text(i, "wing") + " AR " + fmt(ar, 3) + ": Eq. (3.1) " + fmt(a31) + ", lifting line " + fmt(all) + ", lattice " +
+                 fmt(avl) + " (24x24: " + fmt(fine.lift_slope) + "); ";
+  }
+  const double scale[3] = {1.0, weighted[1] / weighted[0], weighted[2] / weighted[0]};
+  audit.unstated("A/maglev/lift-slope-scale", scale[2], "walters::aero::vortex_lattice",
+                 "value: lattice / Eq. (3.1) ratio of the area-weighted Table 5.1 slopes, applied to the lumped C_La = 4 (lifting line: " +
+                     fmt(scale[1]) + "). Unswept quarter-chord planforms, lattices " + std::to_string(planform_levels[0]) + "x" +
+                     std::to_string(planform_levels[0]) + " and " + std::to_string(planform_levels[1]) + "x" +
+                     std::to_string(planform_levels[1]) + " per half wing, Richardson-extrapolated (largest change from the finer lattice " +
+                     fmt(100.0 * worst_change, 2) + " %). " + surf_note);
+
+  // Section 5.1.3 conclusions under each model: alpha_B lowers the resonant peak of |z/z_T| at
+  // f = 2.5 and 0.75 Hz (Figures 5-15, 5-16).
+  const auto setup = maglev_inputs::load();
+  bool survives_peak = true;
+  std::string mnote;
+  double drop_lattice = 0.0;
+  for (int m = 0; m < 3; ++m) {
+    mg::MaglevParameters p = setup.p;
+    p.lift_slope *= scale[m];
+    bool ok = true;
+    mnote += models[static_cast<std::size_t>(m)] + " (C_La " + fmt(p.lift_slope) + "): ";
+    for (double f : {2.5, 0.75}) {
+      const double drop = maglev_peak_db(p, setup.v, f, false) - maglev_peak_db(p, setup.v, f, true);
+      ok = ok && drop > 0.0;
+      if (m == 2 && f == 2.5) drop_lattice = drop;
+      mnote += "f " + fmt(f, 2) + " Hz peak drop " + fmt(drop, 3) + " dB; ";
+    }
+    if (m > 0) survives_peak = survives_peak && ok;
+  }
+  audit.finding("A/maglev/alphaB-lowers-peak-under-lattice", survives_peak, drop_lattice, "walters::control::hinf_norm",
+                "alpha_B lowers the peak of |z/z_T| (LQR, Bryson weights of the case) at f = 2.5 and 0.75 Hz under every model; value: "
+                "drop at 2.5 Hz with the lattice (dB). " + mnote,
+                "Section 6.2 asks whether a lifting-surface analysis changes the results; the thesis does not give them, so the "
+                "project re-judges the Figure 5-15/5-16 conclusion with the lattice slope");
+
+  // ============================================================================ towed body
+  const auto in = towed_inputs::read();
+  const double ar_aft = 2.0 * in.geometry.R / in.geometry.c, ar_fore = 2.0 * in.geometry.R_F / in.geometry.c_F;
+  std::string tnote;
+  bool survives = true;
+  double zeta_gain_lattice = 0.0, ratio_aft = 0.0;
+  for (int m = 1; m < 3; ++m) { // "empirical" is the thesis's own ring model, lifting line (3.59)
+    const auto sa = ring_slope(ar_aft, models[static_cast<std::size_t>(m)]);
+    const auto sf = ring_slope(ar_fore, models[static_cast<std::size_t>(m)]);
+    if (m == 2) ratio_aft = sa.value / an::lifting_line_lift_curve_slope(ar_aft);
+    const auto aero = tw::stability_derivatives(in.geometry, in.flight, sa.value, sf.value, towed_inputs::dCm_dxi(),
+                                                tw::polar_induced_drag_factor(ar_aft));
+    const tw::SteadyFlight flight{in.flight.u0, in.flight.L_v, aero.D_v};
+    bool ok = true;
+    tnote += models[static_cast<std::size_t>(m)] + ": aft ring " + fmt(sa.value) + " (coarser lattice " + fmt(sa.previous) + "), fore ring " +
+             fmt(sf.value) + " per rad; ";
+    for (double k : in.k_cases) {
+      const tw::StateSpace s = tw::towed_state_space(in.body, flight, aero.d, k);
+      const auto m1 = tw::modal_lqr(s, tw::nominal_bryson_maxima(), tw::ControlSet::eta_only);
+      const auto m2 = tw::modal_lqr(s, tw::nominal_bryson_maxima(), tw::ControlSet::eta_and_xi);
+      const auto f1 = tw::flexible_mode(m1.A_closed, s.L, tw::nominal_bryson_maxima());
+      const auto f2 = tw::flexible_mode(m2.A_closed, s.L, tw::nominal_bryson_maxima());
+      const bool damped = f2.peak_gain_db < f1.peak_gain_db && f2.damping > f1.damping;
+      ok = ok && damped;
+      if (m == 2 && k == in.k_cases[0]) zeta_gain_lattice = f2.damping - f1.damping;
+      tnote += "k " + fmt(k) + ": zeta " + fmt(f1.damping, 3) + " -> " + fmt(f2.damping, 3) + ", peak " + fmt(f1.peak_gain_db, 3) + " -> " +
+               fmt(f2.peak_gain_db, 3) + " dB; ";
+    }
+    survives = survives && ok;
+  }
+  audit.unstated("A/towed/ring-slopes", ratio_aft,
+                 "walters::annular::solve_vortex_ring_lattice",
+                 "value: aft ring lattice / Eq. (3.59) slope ratio; ring lattices " + std::to_string(ring_levels[2][0]) + " chordwise x " +
+                     std::to_string(ring_levels[2][1]) + " round (convergence from " + std::to_string(ring_levels[1][0]) + " x " +
+                     std::to_string(ring_levels[1][1]) + " in the note of the next row)");
+  audit.finding("A/towed/xi-damps-flexible-mode-under-lattice", survives, zeta_gain_lattice, "walters::towed::flexible_mode",
+                "with xi the flexible-mode peak of |w/w_F| falls and its damping rises at k = 1000, 2000, 4000 N m under Eq. (3.59) and "
+                "under the ring lattice; value: damping gain at k = 1000 with the lattice. " + tnote,
+                "the Section 5.2.2 conclusion rests on Eq. (3.59) slopes; the project re-judges it with lifting-surface slopes, as "
+                "Section 6.2 recommends");
+  return audit.finish();
+}
