@@ -22,9 +22,11 @@
 #include "walters/aero/vortex_lattice.hpp"
 #include "walters/annular/lifting_line.hpp"
 #include "walters/annular/vortex_ring_lattice.hpp"
+#include "walters/control/frequency_response.hpp"
 #include "walters/control/hinf.hpp"
 #include "walters/towed/modal_control.hpp"
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <cmath>
@@ -69,6 +71,34 @@ double maglev_peak_db(const mg::MaglevParameters& p, const std::map<std::string,
   const MatrixXd g = ctl::lqr(pl.A, pl.B, q, r).G;
   const MatrixXd c = MatrixXd::Identity(1, pl.A.rows());
   return 20.0 * std::log10(ctl::hinf_norm(pl.A - pl.B * g, pl.E, c, MatrixXd::Zero(1, 1)));
+}
+
+// Closed-loop |z/z_T| (dB) of a maglev LQR on a grid (Hz). `flexible`: 7-DOF at f_hz, else the
+// rigid 6-DOF model; `flex_cost`: delta and nu in Q (flexible only).
+struct MaglevLoop {
+  MatrixXd a_cl, e;
+};
+MaglevLoop maglev_lqr(mg::MaglevParameters p, const std::map<std::string, double>& v, double f_hz, bool flexible, bool surface,
+                      bool flex_cost) {
+  if (flexible) p.bending_frequency = two_pi * f_hz;
+  const auto lin = mg::linearise_longitudinal(p, flexible ? mg::MaglevModel::flexible : mg::MaglevModel::rigid, surface);
+  const Eigen::Index n = lin.A.rows(), outs = (flexible && flex_cost) ? 6 : 4;
+  VectorXd ym(6);
+  ym << v.at("max_z"), v.at("max_w"), v.at("max_theta"), v.at("max_q"), v.at("max_delta"), v.at("max_nu");
+  const auto bw = ctl::bryson_weights(MatrixXd::Identity(n, n).topRows(outs), ym.head(outs), VectorXd::Constant(lin.B.cols(), v.at("max_alpha")),
+                                      v.at("bryson_rho"));
+  return {lin.A - lin.B * ctl::lqr(lin.A, lin.B, bw.Q, bw.R).G, lin.G.col(0)};
+}
+VectorXd bode_z_db(const MaglevLoop& l, const VectorXd& f_hz) {
+  MatrixXd c = MatrixXd::Zero(1, l.a_cl.rows());
+  c(0, 0) = 1.0;
+  return ctl::frequency_response(l.a_cl, l.e, c, MatrixXd::Zero(1, 1), two_pi * f_hz).magnitude_db(0, 0);
+}
+int light_pairs(const MaglevLoop& l) {
+  int k = 0;
+  for (const auto& z : l.a_cl.eigenvalues())
+    if (z.imag() > 1e-9 && -z.real() / std::abs(z) < 0.3) ++k;
+  return k;
 }
 
 } // namespace
@@ -132,12 +162,69 @@ int main(int argc, char** argv) {
                 "Section 6.2 asks whether a lifting-surface analysis changes the results; the thesis does not give them, so the "
                 "project re-judges the Figure 5-15/5-16 conclusion with the lattice slope");
 
+  // The Section 5.1.3 conclusions of the conclusions register under each model, computed as
+  // maglev_modal_control.cpp computes them (grid 0.05-20 Hz; light poles: zeta < 0.3).
+  std::vector<std::vector<double>> concl_rows;
+  std::string cnote;
+  {
+    VectorXd fgrid(301);
+    for (int i = 0; i <= 300; ++i) fgrid(i) = 0.05 * std::pow(10.0, 2.6 * i / 300.0);
+    const auto at = [&](const VectorXd& db, double f0) {
+      Eigen::Index best = 0;
+      for (Eigen::Index i = 0; i < fgrid.size(); ++i)
+        if (std::abs(std::log(fgrid(i) / f0)) < std::abs(std::log(fgrid(best) / f0))) best = i;
+      return db(best);
+    };
+    double holds[5][3]{};
+    for (int m = 0; m < 3; ++m) {
+      mg::MaglevParameters p = setup.p;
+      p.lift_slope *= scale[m];
+      const auto& v = setup.v;
+      const MaglevLoop rigid = maglev_lqr(p, v, 0.0, false, false, false);
+      const VectorXd b_rigid = bode_z_db(rigid, fgrid);
+      bool one_more = true;
+      std::vector<double> wn, dev;
+      for (double f : {0.75, 1.5, 2.5, 5.0}) {
+        const MaglevLoop l = maglev_lqr(p, v, f, true, false, true);
+        one_more = one_more && light_pairs(l) == light_pairs(rigid) + 1;
+        double zmin = 2.0, w = 0.0;
+        for (const auto& z : l.a_cl.eigenvalues())
+          if (z.imag() > 1e-9 && -z.real() / std::abs(z) < zmin) zmin = -z.real() / std::abs(z), w = std::abs(z);
+        wn.push_back(w);
+        dev.push_back(std::abs(at(bode_z_db(l, fgrid), 0.1) - at(b_rigid, 0.1)));
+      }
+      holds[0][m] = one_more && std::is_sorted(wn.begin(), wn.end());              // C5.1.3/one-flexible-mode
+      holds[1][m] = dev.front() > dev.back();                                       // C5.1.3/flexibility-near-rigid-modes
+      holds[2][m] = (bode_z_db(maglev_lqr(p, v, 1.5, true, false, true), fgrid) -
+                     bode_z_db(maglev_lqr(p, v, 1.5, true, false, false), fgrid)).cwiseAbs().maxCoeff() < 3.0; // delta-nu-weights
+      double pk[2], lg[2];
+      int j = 0;
+      for (double f : {2.5, 0.75}) {
+        const VectorXd bn = bode_z_db(maglev_lqr(p, v, f, true, false, true), fgrid);
+        const VectorXd bw = bode_z_db(maglev_lqr(p, v, f, true, true, true), fgrid);
+        pk[j] = bw.maxCoeff() - bn.maxCoeff();
+        lg[j] = at(bn, 0.1) - at(bw, 0.1);
+        ++j;
+      }
+      holds[3][m] = pk[0] < 0 && pk[1] < 0; // C5.1.3/modal-control-resonance, C6.1/maglev-modal-control-effective
+      holds[4][m] = lg[1] > lg[0];          // C5.1.3/low-frequency-mixed
+    }
+    const char* ids[5] = {"C5.1.3/one-flexible-mode", "C5.1.3/flexibility-near-rigid-modes", "C5.1.3/delta-nu-weights",
+                          "C5.1.3/modal-control-resonance", "C5.1.3/low-frequency-mixed"};
+    for (int i = 0; i < 5; ++i) {
+      concl_rows.push_back({static_cast<double>(i + 1), holds[i][0], holds[i][1], holds[i][2]});
+      cnote += std::to_string(i + 1) + " " + ids[i] + ": " + (holds[i][0] ? "holds" : "fails") + " / " + (holds[i][1] ? "holds" : "fails") +
+               " / " + (holds[i][2] ? "holds" : "fails") + "; ";
+    }
+  }
+
   // ============================================================================ towed body
   const auto in = towed_inputs::read();
   const double ar_aft = 2.0 * in.geometry.R / in.geometry.c, ar_fore = 2.0 * in.geometry.R_F / in.geometry.c_F;
   std::string tnote;
   bool survives = true;
   double zeta_gain_lattice = 0.0, ratio_aft = 0.0;
+  double towed_holds[2][3]{};
   for (int m = 1; m < 3; ++m) { // "empirical" is the thesis's own ring model, lifting line (3.59)
     const auto sa = ring_slope(ar_aft, models[static_cast<std::size_t>(m)]);
     const auto sf = ring_slope(ar_fore, models[static_cast<std::size_t>(m)]);
@@ -161,7 +248,46 @@ int main(int argc, char** argv) {
                fmt(f2.peak_gain_db, 3) + " dB; ";
     }
     survives = survives && ok;
+    // C5.2.2/no-flexibility-effect: |w/w_F| with xi for the three k within 3 dB (0.1-1000 rad/s).
+    const VectorXd omega = ctl::logspace_omega(0.1, 1000.0, 400);
+    std::vector<VectorXd> dbs;
+    for (double k : in.k_cases) {
+      const tw::StateSpace s = tw::towed_state_space(in.body, flight, aero.d, k);
+      const auto d2 = tw::modal_lqr(s, tw::nominal_bryson_maxima(), tw::ControlSet::eta_and_xi);
+      const Eigen::VectorXcd hw = tw::gust_to_w_response(d2.A_closed, s.L, omega);
+      VectorXd db(omega.size());
+      for (Eigen::Index j = 0; j < omega.size(); ++j) db(j) = ctl::magnitude_db(hw(j));
+      dbs.push_back(db);
+    }
+    double spread = 0.0;
+    for (std::size_t a = 0; a < dbs.size(); ++a)
+      for (std::size_t b = a + 1; b < dbs.size(); ++b) spread = std::max(spread, (dbs[a] - dbs[b]).cwiseAbs().maxCoeff());
+    towed_holds[0][m] = ok;
+    towed_holds[1][m] = spread < 3.0;
   }
+  towed_holds[0][0] = towed_holds[0][1]; // "empirical" for the rings is Eq. (3.59)
+  towed_holds[1][0] = towed_holds[1][1];
+  {
+    const char* ids[2] = {"C5.2.2/peak-damped", "C5.2.2/no-flexibility-effect"};
+    for (int i = 0; i < 2; ++i) {
+      concl_rows.push_back({static_cast<double>(6 + i), towed_holds[i][0], towed_holds[i][1], towed_holds[i][2]});
+      cnote += std::to_string(6 + i) + " " + ids[i] + ": " + (towed_holds[i][0] ? "holds" : "fails") + " / " +
+               (towed_holds[i][1] ? "holds" : "fails") + " / " + (towed_holds[i][2] ? "holds" : "fails") + "; ";
+    }
+  }
+  int changed = 0;
+  for (const auto& r : concl_rows) changed += r[3] != r[1];
+  audit.figure("conclusions_lattice",
+               "Vehicle conclusions of the register recomputed with the thesis's slope (empirical), lifting line and vortex lattice "
+               "(1 holds, 0 fails): 1 C5.1.3/one-flexible-mode, 2 C5.1.3/flexibility-near-rigid-modes, 3 C5.1.3/delta-nu-weights, "
+               "4 C5.1.3/modal-control-resonance (and C6.1/maglev-modal-control-effective), 5 C5.1.3/low-frequency-mixed, "
+               "6 C5.2.2/peak-damped (and C6.1/towed-modal-control-effective), 7 C5.2.2/no-flexibility-effect",
+               {"conclusion", "empirical", "lifting-line", "vortex-lattice"}, concl_rows,
+               "set xlabel 'conclusion'\nset ylabel 'holds (1) / fails (0)'\nset yrange [-0.2:1.2]\nplot data u 1:2 w p pt 7 ps 2 t 'empirical', "
+               "'' u 1:4 w p pt 6 ps 3 t 'vortex lattice'");
+  audit.unstated("A/conclusions/changed-under-lattice", changed, "walters::aero::vortex_lattice",
+                 "number of the 7 recomputed vehicle conclusions whose verdict differs between the thesis's slope and the lattice; "
+                 "each: empirical / lifting-line / vortex-lattice: " + cnote);
   audit.unstated("A/towed/ring-slopes", ratio_aft,
                  "walters::annular::solve_vortex_ring_lattice",
                  "value: aft ring lattice / Eq. (3.59) slope ratio; ring lattices " + std::to_string(ring_levels[2][0]) + " chordwise x " +
