@@ -37,7 +37,7 @@ inline Table ride_table() {
       {"walters::ride::one_minus_cosine_gust", "FAR 25.341", {"gradient distance H", "got 0"}, [] { (void)rd::one_minus_cosine_gust(1.0, 0.0, 1.0); }},
       {"walters::ride::covariance_response", "covariance analysis", {"intensity W must be 1x1", "got 2x2"}, [=] { (void)rd::covariance_response(lag, MatrixXd::Identity(2, 2)); }},
       {"walters::ride::covariance_response", "covariance analysis", {"sys.A must be Hurwitz", "got largest real part 2"}, [=] { auto s = lag; s.A(0, 0) = 2.0; (void)rd::covariance_response(s, MatrixXd::Identity(1, 1)); }},
-      {"walters::ride::covariance_response", "covariance analysis", {"sys.B(0,0) must be finite", "got nan"}, [=] { auto s = lag; s.B(0, 0) = nan; (void)rd::covariance_response(s, MatrixXd::Identity(1, 1)); }},
+      {"walters::ride::covariance_response", "covariance analysis", {"sys.B(0) must be finite", "got nan"}, [=] { auto s = lag; s.B(0, 0) = nan; (void)rd::covariance_response(s, MatrixXd::Identity(1, 1)); }},
       {"walters::ride::acceleration_output", "covariance analysis", {"positions H must not be driven directly"}, [=] { (void)rd::acceleration_output(osc, (MatrixXd(1, 2) << 0, 1).finished()); }},
       {"walters::ride::cascade", "covariance analysis", {"second must have as many inputs as first has outputs (2)", "got 1"}, [=] { (void)rd::cascade(osc, lag); }},
       {"walters::ride::periodic_rms", "covariance analysis", {"fundamental Omega", "got 0"}, [=] { (void)rd::periodic_rms(lag, {0.0, 1.0}, 1.0, 0.0); }},

@@ -46,8 +46,8 @@ struct CovarianceResponse {
 ///
 /// \param first \f$(A_1,B_1,C_1,D_1)\f$. \param second \f$(A_2,B_2,C_2,D_2)\f$ with as many
 ///        inputs as `first` has outputs (either may have no states).
-/// \return \f$(\begin{smallmatrix}A_1&0\\B_2C_1&A_2\end{smallmatrix},
-///         \begin{smallmatrix}B_1\\B_2D_1\end{smallmatrix}, [D_2C_1\ C_2], D_2D_1)\f$.
+/// \return the series system: \f$A = [A_1, 0; B_2C_1, A_2]\f$, \f$B = [B_1; B_2D_1]\f$,
+///         \f$C = [D_2C_1, C_2]\f$, \f$D = D_2D_1\f$.
 /// \throws walters::domain_error naming "covariance analysis" on a shape or finiteness violation.
 [[nodiscard]] control::StateSpace cascade(const control::StateSpace& first,
                                           const control::StateSpace& second);
