@@ -12,14 +12,10 @@
 
 #include "audit.hpp"
 #include "maglev_inputs.hpp"
-#include "planform_case.hpp"
+#include "maglev_slope_models.hpp"
 #include "section_6_2_designs.hpp"
 #include "towed_inputs.hpp"
 
-#include "walters/aero/lift_curve_slope.hpp"
-#include "walters/aero/monoplane.hpp"
-#include "walters/aero/planform.hpp"
-#include "walters/aero/vortex_lattice.hpp"
 #include "walters/annular/lifting_line.hpp"
 #include "walters/annular/vortex_ring_lattice.hpp"
 #include "walters/control/frequency_response.hpp"
@@ -35,19 +31,17 @@
 
 namespace {
 using namespace section_6_2;
-namespace aero = walters::aero;
 namespace an = walters::annular;
 namespace mg = walters::maglev;
 namespace tw = walters::towed;
 
 std::string fmt(double v, int digits = 4) { return walters::audit::format_number(v, digits); }
 
-const std::array<std::string, 3> models{"empirical", "lifting-line", "vortex-lattice"};
+const auto& models = slope_models::names;
 
 // Ring lattice levels (chordwise x circumferential); the finest is used.
 const std::array<std::array<int, 2>, 3> ring_levels{{{4, 32}, {8, 64}, {12, 96}}};
-// Planform lattice levels (n x n on the half wing); Richardson from the last two.
-const std::array<int, 2> planform_levels{12, 24};
+using slope_models::planform_levels;
 
 struct RingSlope {
   double value = 0, previous = 0; // finest and next-finest lattice (convergence)
@@ -107,35 +101,14 @@ int main(int argc, char** argv) {
   walters::audit::Session audit("aero_models", argc, argv);
 
   // ===================================================================== Magneplane surfaces
-  const walters::cli::PlanformTable geometry(WALTERS_CASES_DIR "/planform.toml");
-  double weighted[3]{};
-  std::string surf_note;
-  double worst_change = 0.0;
-  for (std::size_t i = 0; i < geometry.size(); ++i) {
-    const bool half = geometry.text(i, "mounting") == "half";
-    const double cr = geometry.number(i, "root_chord_ft"), ct = geometry.number(i, "tip_chord_ft"), span = geometry.number(i, "span_ft");
-    const double area = aero::trapezoid_area(cr, ct, span);
-    const double ar = aero::aspect_ratio(span, area, half ? aero::Mounting::half_wing : aero::Mounting::full_wing);
-    const double a31 = aero::lift_curve_slope(ar);
-    const double all = aero::trapezoidal_wing_lift_coefficient(ar, aero::trapezoidal_wing_coefficients(ar, ct / cr, 1.0, 4));
-    const auto pf = aero::unswept_quarter_chord_planform(cr, ct, half ? span : span / 2.0);
-    const auto coarse = aero::vortex_lattice(pf, planform_levels[0], planform_levels[0]);
-    const auto fine = aero::vortex_lattice(pf, planform_levels[1], planform_levels[1]);
-    const double avl = 2.0 * fine.lift_slope - coarse.lift_slope; // first order in 1/n
-    worst_change = std::max(worst_change, std::abs(avl - fine.lift_slope) / avl);
-    weighted[0] += area * a31;
-    weighted[1] += area * all;
-    weighted[2] += area * avl;
-    surf_note += geometry.text(i, "wing") + " AR " + fmt(ar, 3) + ": Eq. (3.1) " + fmt(a31) + ", lifting line " + fmt(all) + ", lattice " +
-                 fmt(avl) + " (24x24: " + fmt(fine.lift_slope) + "); ";
-  }
-  const double scale[3] = {1.0, weighted[1] / weighted[0], weighted[2] / weighted[0]};
+  const slope_models::Scales sc = slope_models::maglev_slope_scales();
+  const double* scale = sc.scale;
   audit.unstated("A/maglev/lift-slope-scale", scale[2], "walters::aero::vortex_lattice",
                  "value: lattice / Eq. (3.1) ratio of the area-weighted Table 5.1 slopes, applied to the lumped C_La = 4 (lifting line: " +
                      fmt(scale[1]) + "). Unswept quarter-chord planforms, lattices " + std::to_string(planform_levels[0]) + "x" +
                      std::to_string(planform_levels[0]) + " and " + std::to_string(planform_levels[1]) + "x" +
                      std::to_string(planform_levels[1]) + " per half wing, Richardson-extrapolated (largest change from the finer lattice " +
-                     fmt(100.0 * worst_change, 2) + " %). " + surf_note);
+                     fmt(100.0 * sc.worst_change, 2) + " %). " + sc.note);
 
   // Section 5.1.3 conclusions under each model: alpha_B lowers the resonant peak of |z/z_T| at
   // f = 2.5 and 0.75 Hz (Figures 5-15, 5-16).

@@ -14,6 +14,7 @@
 
 #include "audit.hpp"
 #include "maglev_inputs.hpp"
+#include "maglev_slope_models.hpp"
 #include "section_6_2_designs.hpp"
 #include "towed_inputs.hpp"
 
@@ -426,6 +427,36 @@ int main(int argc, char** argv) {
                     "Section 4.2 judges ride quality by Bode plots instead of simulating the disturbances; the project tests "
                     "whether that judgement of the bending surface agrees with the ISO 2631-1 weighted RMS under modelled disturbances");
     }
+  }
+
+  // ============================================ comfort under the three aerodynamic models
+  {
+    const slope_models::Scales sc = slope_models::maglev_slope_scales();
+    std::string note;
+    double lattice_ratio = 0.0;
+    for (int m = 0; m < 3; ++m) {
+      double wk[2]{};
+      for (int s = 0; s < 2; ++s) {
+        mg::MaglevParameters p = setup.p;
+        p.lift_slope *= sc.scale[m];
+        const Plant pl = maglev_plant(p, choices::f_design, s == 1);
+        p.bending_frequency = two_pi_ * choices::f_design;
+        const auto lin = mg::linearise_longitudinal(p, mg::MaglevModel::flexible, s == 1);
+        MatrixXd q, r;
+        maglev_weights(setup.v, pl.B.cols(), q, r);
+        const Design d{"", static_gain(ctl::lqr(pl.A, pl.B, q, r).G), true};
+        const Loop lp = assemble(lin.A, lin.B, lin.G, direct, d, pl.Cs, pl.V);
+        const Result full = evaluate("", assemble(lin.A, lin.B, lin.G, mfilt, d, pl.Cs, pl.V), &lp, maglev_rates(true),
+                                     MatrixXd::Zero(3, pl.A.rows()), ft, fundamental, harmonics, sag);
+        wk[s] = full.worst_wk;
+        note += slope_models::names[static_cast<std::size_t>(m)] + (s == 1 ? " with alpha_B: " : " without alpha_B: ") + fmt(full.worst_wk) +
+                " m/s^2 (" + full.band + "); ";
+      }
+      if (m == 2) lattice_ratio = wk[1] / wk[0];
+    }
+    audit.unstated("A/ride/comfort-under-lattice", lattice_ratio, "walters::ride::covariance_response",
+                   "worst-station W_k rms of the thesis's LQR (f = 1.5 Hz) with C_La scaled as in aero_models (empirical 1, lifting line " +
+                       fmt(sc.scale[1]) + ", lattice " + fmt(sc.scale[2]) + "); value: with / without alpha_B under the lattice. " + note);
   }
 
   // ============================================================== PSD and time history
