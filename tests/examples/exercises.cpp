@@ -20,6 +20,7 @@
 #include "walters/control/lqr.hpp"
 #include "walters/control/lqr_margins.hpp"
 #include "walters/maglev/maglev_state_space.hpp"
+#include "walters/ride/comfort.hpp"
 #include "walters/towed/modal_control.hpp"
 #include "walters/vortex/box_wing_downwash.hpp"
 #include "walters/vortex/half_wing_body.hpp"
@@ -179,6 +180,17 @@ BOOST_AUTO_TEST_CASE(robust_scalar_kalman) {
   const auto f = ctl::kalman(m1(-1.0), m1(1.0), m1(1.0), m1(1.0), m1(1.0));
   check_answer("robust_scalar_kalman", {f.P(0, 0), f.estimator_poles(0).real()});
   BOOST_TEST(std::abs(f.L(0, 0) - f.P(0, 0)) < 1e-12); // L = P C^T V^-1 with C = V = 1
+}
+
+// ---- derivations/ride_quality.md
+BOOST_AUTO_TEST_CASE(ride_total_value) {
+  check_answer("ride_total_value", {walters::ride::iso2631_total_value(0.2, 0.1, 0.4)});
+}
+
+// ---- derivations/aero_models.md
+BOOST_AUTO_TEST_CASE(aero_models_apvs_ratio) {
+  const auto r = aero::vortex_lattice(aero::unswept_quarter_chord_planform(11.0, 8.5, 10.0), 8, 16);
+  check_answer("aero_models_apvs_ratio", {r.lift_slope / aero::lift_curve_slope(r.aspect_ratio)});
 }
 
 // ---- every derivation page
