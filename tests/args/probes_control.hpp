@@ -11,6 +11,7 @@
 #include "walters/control/lqr_margins.hpp"
 #include "walters/control/lyapunov.hpp"
 #include "walters/control/ordered_schur.hpp"
+#include "walters/control/modes_by_continuation.hpp"
 #include "walters/control/stabilisability.hpp"
 #include "walters/control/time_response.hpp"
 
@@ -97,6 +98,8 @@ inline Table control_table() {
       {"walters::control::is_stabilisable", pbh, {"A must be square", "got 2x3"}, [=] { (void)ct::is_stabilisable(MatrixXd::Ones(2, 3), p.B); }, K::dimension},
       {"walters::control::is_observable", pbh, {"C must have 2 columns", "got 1x1"}, [=] { (void)ct::is_observable(diag, MatrixXd::Ones(1, 1)); }, K::dimension},
       {"walters::control::is_detectable", pbh, {"A(1,0)", "got nan"}, [=] { (void)ct::is_detectable(with_nan(diag, 1, 0), p.C); }, K::non_finite},
+      {"walters::control::modes_by_continuation", "open-loop modes", {"A(0,1) must be finite", "got nan"}, [=] { (void)ct::modes_by_continuation(with_nan(diag, 0, 1), {{{0}, {"a"}}, {{1}, {"b"}}}); }},
+      {"walters::control::modes_by_continuation", "open-loop modes", {"groups must cover every state", "got none"}, [=] { (void)ct::modes_by_continuation(diag, {{{0}, {"a"}}}); }},
       {"walters::control::zoh_discretise", "Section 3.3.3 time response", {"sample interval h", "got 0"}, [=] { (void)ct::zoh_discretise(p.A, p.B, 0.0); }},
       {"walters::control::zoh_discretise", "Section 3.3.3 time response", {"B(0,0)", "got nan"}, [=] { (void)ct::zoh_discretise(p.A, with_nan(p.B, 0, 0), 0.1); }, K::non_finite},
       {"walters::control::simulate_zoh", "Section 3.3.3 time response", {"u(2,0)", "got nan"}, [=] { (void)ct::simulate_zoh(p.A, p.B, p.C, p.D, with_nan(MatrixXd::Ones(4, 1), 2, 0), 0.1); }, K::non_finite},
@@ -142,6 +145,8 @@ inline Table control_table() {
       {"walters::control::stable_ordered_schur", [=](Fuzz& f, Result& r) { const auto s = ct::stable_ordered_schur(f.m(p.A - p.B * g)); r(s.U), r(s.T), r(s.min_abs_real); }},
       {"walters::control::pbh_controllability", [=](Fuzz& f, Result& r) { const auto o = ct::pbh_controllability(f.m(diag), f.m(uncontrollable), f.b(), pbh_tol(f)); r(o.threshold); }},
       {"walters::control::pbh_observability", [=](Fuzz& f, Result& r) { const auto o = ct::pbh_observability(f.m(diag), f.m(p.C), f.b(), pbh_tol(f)); r(o.threshold); }},
+      {"walters::control::modes_by_continuation", [=](Fuzz& f, Result& r) {
+         for (const auto& m : ct::modes_by_continuation(f.m(p.A), {{{0}, {"a"}}, {{1}, {"b"}}})) r(m.omega_rad_s), r(m.damping), r(m.poles); }, 30},
       {"walters::control::is_controllable", [=](Fuzz& f, Result&) { (void)ct::is_controllable(f.m(diag), f.m(uncontrollable), pbh_tol(f)); }},
       {"walters::control::is_stabilisable", [=](Fuzz& f, Result&) { (void)ct::is_stabilisable(f.m(diag), f.m(uncontrollable), pbh_tol(f)); }},
       {"walters::control::is_observable", [=](Fuzz& f, Result&) { (void)ct::is_observable(f.m(diag), f.m(p.C), pbh_tol(f)); }},

@@ -5,6 +5,7 @@
 #include "walters/towed/derivatives.hpp"
 #include "walters/towed/equations_of_motion.hpp"
 #include "walters/towed/modal_control.hpp"
+#include "walters/towed/open_loop_modes.hpp"
 #include "walters/towed/spring_stiffness.hpp"
 #include "walters/towed/towed_state_space.hpp"
 
@@ -88,6 +89,8 @@ inline Table towed_table() {
       {"walters::towed::flexible_mode", "Eq. (3.75) flexible mode", {"A must be 6x6", "got 4x4"}, [=] { (void)tw::flexible_mode(MatrixXd::Identity(4, 4), VectorXd::Ones(4), maxima); }},
       {"walters::towed::flexible_mode", "Eq. (3.75) flexible mode", {"A(2,3)", "got nan"}, [=] { MatrixXd a = A; a(2, 3) = nan; (void)tw::flexible_mode(a, L, maxima); }},
       {"walters::towed::flexible_mode", "Eq. (3.75) flexible mode", {"maxima.nu", "got 0"}, [=] { auto m = maxima; m.nu = 0.0; (void)tw::flexible_mode(A, L, m); }},
+      {"walters::towed::open_loop_modes", "open-loop modes", {"A must be 6x6", "got 4x4"}, [] { (void)tw::open_loop_modes(MatrixXd::Identity(4, 4)); }},
+      {"walters::towed::open_loop_modes", "open-loop modes", {"A(2,3) must be finite", "got nan"}, [=] { MatrixXd a = A; a(2, 3) = nan; (void)tw::open_loop_modes(a); }},
       {"walters::towed::rigid_body_matrix", "Section 5.2.1 spring stiffness", {"derivatives d.Z_w", "got nan"}, [=] { auto d = c.d; d.Z_w = nan; (void)tw::rigid_body_matrix(c.body, c.flight, d); }},
       {"walters::towed::short_period_eigenvalue", "Section 5.2.1 spring stiffness", {"rigid-body matrix A4(1,2)", "got nan"}, [=] { Eigen::Matrix4d a = Eigen::Matrix4d::Identity(); a(1, 2) = nan; (void)tw::short_period_eigenvalue(a); }},
       {"walters::towed::spring_stiffness", "Section 5.2.1 spring stiffness", {"frequency omega_s", "got -40"}, [] { (void)tw::spring_stiffness(-40.0, 1.6); }},
@@ -143,6 +146,8 @@ inline Table towed_table() {
       {"walters::towed::flexible_mode", [=](Fuzz& f, Result& r) {
          const auto m = tw::flexible_mode(f.m(A), f.v(L), fuzz_maxima(f));
          r(m.eigenvalue), r(m.frequency), r(m.damping), r(m.peak_gain_db), r(m.peak_frequency); }, 30},
+      {"walters::towed::open_loop_modes", [=](Fuzz& f, Result& r) {
+         for (const auto& m : tw::open_loop_modes(f.m(A))) r(m.omega_rad_s), r(m.damping), r(m.poles); }, 30},
       {"walters::towed::rigid_body_matrix", [=](Fuzz& f, Result& r) { r(tw::rigid_body_matrix(fuzz_body(f), fuzz_flight(f), fuzz_d(f))); }},
       {"walters::towed::short_period_eigenvalue", [=](Fuzz& f, Result& r) { r(tw::short_period_eigenvalue(f.fixed(tw::rigid_body_matrix(c.body, c.flight, c.d)))); }},
       {"walters::towed::spring_stiffness", [](Fuzz& f, Result& r) { r(tw::spring_stiffness(f.d(40.0), f.d(1.6))); }},

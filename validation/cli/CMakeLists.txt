@@ -4,9 +4,11 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 
 set(WALTERS_CASES_DIR "${PROJECT_SOURCE_DIR}/validation/cases") # also a definition of walters_audit_support
-add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp maglev_study.cpp)
+find_package(Threads REQUIRED)
+add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp
+                                maglev_study.cpp output_folder.cpp sweep.cpp run_writer.cpp)
 target_include_directories(walters_case PUBLIC .)
-target_link_libraries(walters_case PUBLIC walters walters_audit_support tomlplusplus::tomlplusplus)
+target_link_libraries(walters_case PUBLIC walters walters_audit_support tomlplusplus::tomlplusplus Threads::Threads)
 target_precompile_headers(walters_case REUSE_FROM walters_audit_support)
 walters_set_warnings(walters_case)
 
@@ -101,8 +103,10 @@ if(WALTERS_BUILD_TESTS)
   walters_cli_test(usage.no_out 2 "--out is required" MODE none ARGS "run|${towed}")
   walters_cli_test(usage.unknown_option 2 "bogus" MODE check CASE ${towed} ARGS "--bogus")
   walters_cli_test(usage.no_case_file 2 "no case file" CASE ${cli_work}/none.toml)
-  walters_cli_test(usage.two_sweeps 2 "only one --set may list several values" CASE ${towed}
-                   ARGS "--set|spring.k_N_m=1000,2000|--set|flight.speed_m_s=90,100")
+  walters_cli_test(usage.three_sweeps 2 "at most two --set may list several values" CASE ${towed}
+                   ARGS "--set|spring.k_N_m=1000,2000|--set|flight.speed_m_s=90,100|--set|flight.lift_N=1400,1500")
+  walters_cli_test(usage.set_twice 2 "key 'spring.k_N_m' is set twice" CASE ${towed}
+                   ARGS "--set|spring.k_N_m=1000|--set|spring.k_N_m=2000")
   walters_cli_test(usage.help_unknown_study 2 "no study \"towd\" \\(did you mean \"towed\"\\?\\)" MODE help ARGS towd)
   # numerical failure: exit 3 (surfaces that make no lift: not stabilisable; a Bryson maximum so
   # small that the LQR weight Q overflows)
@@ -112,10 +116,64 @@ if(WALTERS_BUILD_TESTS)
   # (since issue 11 the Bryson weights themselves reject the overflow: a domain error, exit 1)
   walters_cli_test(numerical.lqr_weight_overflow 1 "Section 3.3.3 Bryson weights: Q = C' diag\\(1/y_max\\^2\\) C must be finite \\(the inputs overflow it\\)"
                    CASE ${towed} ARGS "--set|bryson.u_m_s=1e-200")
+  # check validates what run validates (physics domains included), exit 1, nothing written
+  walters_cli_test(bad.check_speed_huge 1 "outside the domain" MODE check CASE ${towed} ARGS "--set|flight.speed_m_s=1e200")
+  walters_cli_test(bad.check_speed_tiny 1 "outside the domain|must be" MODE check CASE ${towed} ARGS "--set|flight.speed_m_s=1e-6")
+  walters_cli_test(bad.aft_inertia_above_vehicle 1 "must give B_1 = B_A \\+ m_A c1 c3 < mass.pitch_inertia_kg_m2 = 3.2"
+                   MODE check CASE ${towed} ARGS "--set|mass.aft_pitch_inertia_kg_m2=4")
+  walters_cli_test(bad.aft_inertia_equal 1 "must give B_1" MODE check CASE ${towed} ARGS "--set|mass.aft_pitch_inertia_kg_m2=3.2")
+  walters_cli_test(bad.surface_name 1 "the name must be 1 to 64 letters, digits"
+                   MODE check BASE ${planform} FROM "[surfaces.FVS]" TO "[surfaces.\"F|VS\"]")
+  walters_cli_test(bad.measured_folder 1 "key 'measured.file' must name an existing file .*not a regular file"
+                   MODE check CASE ${WALTERS_CASES_DIR}/ring_wing.toml ARGS "--set|measured.file=\".\"")
+  walters_cli_test(bad.points_too_many 1 "key 'gust_response.points' must be an integer, in \\[2, 100000\\]"
+                   MODE check CASE ${towed} ARGS "--set|gust_response.points=100000000")
+  walters_cli_test(bad.tow_arm_removed 1 "unknown key 'mass.tow_arm_c2_m'" MODE check CASE ${towed} ARGS "--set|mass.tow_arm_c2_m=0.1")
   # good runs
   walters_cli_test(good.check 0 "valid case of study \"towed\"" MODE check CASE ${towed})
   walters_cli_test(good.sweep 0 "wrote" CASE ${towed} ARGS "--set|spring.k_N_m=1000,2000,4000" WRITES)
   walters_cli_test(good.help 0 "spring.k_N_m" MODE help ARGS towed)
+  walters_cli_test(good.help_sweep_layout 0 "run_values" MODE help)
+  walters_cli_test(good.sweep_grid 0 "wrote" CASE ${towed}
+                   ARGS "--set|spring.k_N_m=1000,2000,4000|--set|flight.speed_m_s=90,100|--no-figures" WRITES)
+  walters_cli_test(good.sweep_parallel 0 "wrote .*12 runs" CASE ${towed}
+                   ARGS "--set|spring.k_N_m=1000,1200,1400,1600,1800,2000,2200,2400,2600,2800,3000,3200|--jobs|2" WRITES)
+
+  # a user's files in --out survive every command
+  add_test(NAME cli.output.user_files_survive
+           COMMAND ${CMAKE_COMMAND} -DWALTERS=$<TARGET_FILE:walters_cli> -DWORK=${cli_work}/user_files_survive
+                   -DCASES=${WALTERS_CASES_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/out_safety.cmake")
+  set_tests_properties(cli.output.user_files_survive PROPERTIES LABELS cli)
+  # metamorphic: the open-loop modes do not depend on the Bryson weights (both studies)
+  add_test(NAME cli.modes.towed_weights_do_not_rename
+           COMMAND ${CMAKE_COMMAND} -DWALTERS=$<TARGET_FILE:walters_cli> -DWORK=${cli_work}/modes_towed -DCASE=${towed}
+                   "-DARGS_A=--set|spring.k_N_m=1500" "-DARGS_B=--set|spring.k_N_m=1500|--set|bryson.delta_rad=0.2|--set|bryson.nu_rad_s=20|--set|bryson.w_m_s=0.01"
+                   "-DFIELDS=open_loop_modes|open_loop_poles|open_loop_stable" -DDIFFER=K
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/same_field.cmake")
+  add_test(NAME cli.modes.maglev_weights_do_not_rename
+           COMMAND ${CMAKE_COMMAND} -DWALTERS=$<TARGET_FILE:walters_cli> -DWORK=${cli_work}/modes_maglev -DCASE=${maglev}
+                   "-DARGS_A=--set|bryson.z_ft=0.1" "-DARGS_B=--set|bryson.z_ft=0.01|--set|bryson.delta_rad=0.5"
+                   "-DFIELDS=open_loop_modes|open_loop_poles" -DDIFFER=K
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/same_field.cmake")
+  set_tests_properties(cli.modes.towed_weights_do_not_rename cli.modes.maglev_weights_do_not_rename PROPERTIES LABELS cli)
+  # every key of every study acts
+  add_executable(walters_cli_every_key tests/every_key_acts.cpp)
+  target_link_libraries(walters_cli_every_key PRIVATE walters_case)
+  walters_set_warnings(walters_cli_every_key)
+  add_test(NAME cli.every_key_acts COMMAND walters_cli_every_key "${WALTERS_CASES_DIR}" "${cli_work}/every_key")
+  set_tests_properties(cli.every_key_acts PROPERTIES LABELS cli)
 endif()
 
 walters_single_threaded_blas_tests()
+
+# Google Benchmark of sweep throughput (tests/benchmarks/cli; built with the other benchmarks).
+if(WALTERS_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_cli_sweep "${PROJECT_SOURCE_DIR}/tests/benchmarks/cli/bench_cli_sweep.cpp")
+    target_link_libraries(bench_cli_sweep PRIVATE walters_case benchmark::benchmark benchmark::benchmark_main)
+    target_compile_definitions(bench_cli_sweep PRIVATE "WALTERS_BENCH_CASES_DIR=\"${WALTERS_CASES_DIR}\"")
+    set_target_properties(bench_cli_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+    walters_set_warnings(bench_cli_sweep)
+  endif()
+endif()

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -484,6 +485,21 @@ Case load_case(const std::filesystem::path& file, const std::vector<Override>& o
       found[o.key] = *v;
     }
   }
+
+  // Table names become report headings and table cells: plain names only.
+  for (const auto& [prefix, list] : inst)
+    for (const auto& [line, name] : list) {
+      const bool plain = !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+      });
+      if (!plain) {
+        std::string shown;
+        for (const char ch : name) shown += ch == '\n' ? std::string("\\n") : std::string(1, ch);
+        problems.push_back(fname + (line > 0 && line < std::numeric_limits<int>::max() ? ":" + std::to_string(line) : "") +
+                           ": table [" + prefix + "." + shown + "]: the name must be 1 to 64 letters, digits, '_' or '-', got \"" +
+                           shown + "\"");
+      }
+    }
 
   // Resolve in schema order; report missing required keys.
   for (const auto& entry : inst) c.instances_.emplace_back(entry.first, [&list = entry.second] {

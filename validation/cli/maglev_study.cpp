@@ -9,9 +9,11 @@
 #include "walters/control/bryson.hpp"
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/lqr.hpp"
+#include "walters/control/modes_by_continuation.hpp"
 #include "walters/maglev/control_mixing.hpp"
 #include "walters/maglev/maglev_state_space.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -100,6 +102,11 @@ Schema maglev_schema() {
       {"K", "rad per state unit", "LQR gain, u = -K (x - trim)"},
       {"closed_loop_poles", "1/s", "eigenvalues of A - B K as [[re, im], ...]"},
       {"open_loop_poles", "1/s", "eigenvalues of A"},
+      {"open_loop_modes", "rad/s, -",
+       "the open-loop modes [{name, omega_rad_s, damping, poles, stable}], named by continuation from the "
+       "uncoupled heave (z, w), pitch (theta, q) and bending (delta, nu) subsystems, independent of any weight "
+       "and unit; a real root is its own mode (NAME_divergence or NAME_subsidence)"},
+      {"open_loop_stable", "-", "whether every open-loop pole has a negative real part"},
       {"track_step", "ft, rad", "peak |z - z_T| and the final z, theta (and delta) of the linear closed-loop step"},
       {"control_mixing", "-", "surface angles per control angle (6 x 5, Section 5.1.3)"},
   };
@@ -195,6 +202,12 @@ Outcome run_maglev(const Case& c) {
   r["K"] = rows_json(lq.G);
   r["closed_loop_poles"] = complex_json(poles);
   r["open_loop_poles"] = complex_json(open);
+  std::vector<ctl::StateGroup> groups{{{0, 1}, {"heave"}}, {{2, 3}, {"pitch"}}};
+  if (flexible) groups.push_back({{4, 5}, {"bending"}});
+  const auto modes = ctl::modes_by_continuation(lin.A, groups);
+  const bool open_stable = std::all_of(modes.begin(), modes.end(), [](const auto& md) { return md.stable; });
+  r["open_loop_modes"] = modes_json(modes);
+  r["open_loop_stable"] = open_stable;
 
   // Track step, linear closed loop x' = A_cl x + G_zT z_T (deviation from trim), RK4.
   const Eigen::VectorXd gz = lin.G.col(0) * c.num("response.track_step_ft");
@@ -246,13 +259,23 @@ Outcome run_maglev(const Case& c) {
   const Eigen::MatrixXd mix = mg::surface_from_control_matrix();
   r["control_mixing"] = rows_json(mix);
 
+  o.summary = {{"open_loop_max_real_part", "1/s", open.real().maxCoeff()},
+               {"closed_loop_max_real_part", "1/s", poles.real().maxCoeff()},
+               {"peak_gap_change", "ft", peak},
+               {"final_z", "ft", x(0)}};
+  for (const auto& m : modes) {
+    o.summary.push_back({"open_loop_" + m.name + "_omega", "rad/s", m.omega_rad_s});
+    o.summary.push_back({"open_loop_" + m.name + "_damping", "-", m.damping});
+  }
   std::string& md = o.report;
-  md += "### Linear model (" + std::string(flexible ? "flexible, 7-DOF" : "rigid, 6-DOF") + "), longitudinal states\n\nA:\n\n" +
+  md += "### Open-loop modes (no control)\n\n";
+  md += open_loop_markdown(modes, flexible ? "heave (z, w), pitch (θ, q) and bending (δ, ν) subsystems"
+                                           : "heave (z, w) and pitch (θ, q) subsystems", "");
+  md += "\n### Linear model (" + std::string(flexible ? "flexible, 7-DOF" : "rigid, 6-DOF") + "), longitudinal states\n\nA:\n\n" +
         markdown_matrix(lin.A, states, states) + "\nB:\n\n" + markdown_matrix(lin.B, states, controls) +
         "\n### LQR gain K (u = -K (x - trim))\n\n" + markdown_matrix(lq.G, controls, states) + "\nclosed-loop poles (1/s):";
   for (Eigen::Index i = 0; i < poles.size(); ++i)
-    md += std::string(i ? ", " : " ") + num(poles(i).real(), 5) + (poles(i).imag() >= 0 ? " + " : " − ") +
-          num(std::abs(poles(i).imag()), 5) + "i";
+    md += std::string(i ? ", " : " ") + pole_text(poles(i));
   md += "\n\n### Track step of " + num(c.num("response.track_step_ft")) + " ft (linear closed loop, " + num(t_end) +
         " s)\n\nlargest |z − z_T| " + num(peak) + " ft; at the end z = " + num(x(0)) + " ft, θ = " + num(x(2)) + " rad" +
         (flexible ? ", δ = " + num(x(4)) + " rad" : std::string()) + ".\n\n### Control mixing (surfaces per control, Section 5.1.3)\n\n" +

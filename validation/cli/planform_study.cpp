@@ -36,10 +36,17 @@ Schema planform_schema() {
   s.results = {
       {"surfaces", "-", "one object per surface in file order"},
       {"surfaces[].name", "-", "table name of the surface"},
-      {"surfaces[].area_ft2", "ft^2", "S = (c_r + c_t) s / 2"},
+      {"surfaces[].area_ft2", "ft^2",
+       "S = (c_r + c_t) x span_ft / 2: the area of the panel (half: span_ft = semi-span s) or of the whole wing "
+       "(full: span_ft = whole span b)"},
       {"surfaces[].aspect_ratio", "-", "AR as mounted"},
       {"surfaces[].CLa_eq3_1_per_rad", "1/rad", "Eq. (3.1)"},
-      {"surfaces[].lifting_line", "-", "harmonics n, coefficients A_n per rad of incidence, CL_per_rad, y0_over_s (lift centroid), y0_over_s_eq3_15 (trapezoid, as the thesis evaluates Eq. 3.15)"},
+      {"surfaces[].lifting_line", "-",
+       "harmonics n, coefficients A_n per rad of incidence, CL_per_rad, y0_over_s (lift centroid), y0_over_s_eq3_15 "
+       "(trapezoid, as the thesis evaluates Eq. 3.15). The A_n of the two planforms are normalised as the thesis "
+       "normalises each: a rectangle (tip chord = root chord) by Eqs. (3.3)-(3.6), C_L = pi^2 A_1 / 2; a trapezoid "
+       "by the monoplane series Gamma = 4 s V sum A_n sin n phi, Eqs. (3.12)-(3.14), C_L = pi AR A_1. Compare "
+       "CL_per_rad and y0_over_s across planforms, not A_n"},
       {"surfaces[].flap_effectiveness", "-", "tau (null without a flap)"},
       {"surfaces[].vortex_lattice", "1/rad, -", "CLa_per_rad, y_cp_over_s, chordwise centre"},
   };
@@ -128,8 +135,10 @@ Outcome run_planform(const Case& c) {
   fig.y = {1, 3, 4, 5};
   fig.y_x = {0, 2, 2, 2}; // the surfaces against their own AR column
   o.result["surfaces"] = surfaces;
-  o.report = md + "\nLifting-line coefficients are per radian of incidence (alpha = 1); y0/s is the spanwise lift "
-                  "centroid of one half as a fraction of its semi-span.\n";
+  o.report = md + "\nLifting-line coefficients are per radian of incidence (alpha = 1), normalised as the thesis does for "
+                  "each planform (rectangle: C_L = π² A_1/2, Eqs. (3.3)-(3.6); trapezoid: Γ = 4sV Σ A_n sin nφ, C_L = π AR A_1, "
+                  "Eqs. (3.12)-(3.14)); y0/s is the spanwise lift centroid of one half as a fraction of its semi-span. "
+                  "S = (c_r + c_t) × span/2 is the panel's area (half) or the whole wing's (full).\n";
   o.figures = {fig};
   return o;
 }

@@ -25,7 +25,7 @@ Schema ring_wing_schema() {
       number("flow.speed_m_s", "m/s", positive(), std::nullopt, "free-stream speed V"),
       number("flow.air_density_kg_m3", "kg/m^3", positive(), std::nullopt, "air density rho"),
       number("sweep.alpha_max_deg", "deg", {0.0, 90.0, true, false}, 10.0, "largest angle of attack of the curves"),
-      integer("sweep.points", at_least(2), 41, "angles from -alpha_max to alpha_max"),
+      integer("sweep.points", {2.0, 100000.0, false, false}, 41, "angles from -alpha_max to alpha_max"),
       text("measured.file", {}, "", "optional tab-separated file (columns alpha_deg, cl, optionally aspect_ratio to "
                                     "select this ring; '#' comments) plotted beside the theories; relative to the case "
                                     "file; empty: none"),
@@ -73,20 +73,40 @@ Outcome run_ring_wing(const Case& c) {
   const std::string file = c.text("measured.file");
   if (!file.empty()) {
     const std::filesystem::path p = c.file().parent_path() / file;
-    if (!std::filesystem::exists(p))
-      throw CaseError({c.where("measured.file") + " must name an existing file, got \"" + file + "\" (" + p.string() + ")"});
-    const walters::data::Table t(p);
-    bool has_ar = true;
+    if (!std::filesystem::is_regular_file(p))
+      throw CaseError({c.where("measured.file") + " must name an existing file (relative to the case file), got \"" +
+                       file + "\"" + (std::filesystem::exists(p) ? " (not a regular file)" : "")});
     try {
-      if (t.size() > 0) (void)t.text(0, "aspect_ratio");
-    } catch (const std::runtime_error&) {
-      has_ar = false;
-    }
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      // A file of several rings (column aspect_ratio, 4 digits): the rows of this ring only.
-      if (has_ar && std::abs(t.number(i, "aspect_ratio") - ar) > 5e-4 * std::max(1.0, ar)) continue;
-      f.rows.push_back({nan, nan, nan, nan, t.number(i, "alpha_deg"), t.number(i, "cl")});
-      ++measured;
+      const walters::data::Table t(p);
+      bool has_ar = true;
+      try {
+        if (t.size() > 0) (void)t.text(0, "aspect_ratio");
+      } catch (const std::runtime_error&) {
+        has_ar = false;
+      }
+      std::size_t rows = 0;
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        ++rows;
+        // A file of several rings (column aspect_ratio, 4 digits): the rows of this ring only.
+        if (has_ar && std::abs(t.number(i, "aspect_ratio") - ar) > 5e-4 * std::max(1.0, ar)) continue;
+        const double al = t.number(i, "alpha_deg"), cl = t.number(i, "cl");
+        if (!std::isfinite(al) || !std::isfinite(cl))
+          throw std::runtime_error("row " + std::to_string(i + 1) + ": alpha_deg and cl must be finite");
+        f.rows.push_back({nan, nan, nan, nan, al, cl});
+        ++measured;
+      }
+      if (measured == 0)
+        throw std::runtime_error(rows == 0 ? "no data rows (expected a header with alpha_deg and cl, then rows)"
+                                           : "no row for this ring's aspect ratio " + num(ar, 4) + " (column aspect_ratio)");
+    } catch (const std::invalid_argument&) {
+      throw CaseError({c.where("measured.file") + ": \"" + file + "\" holds a cell that is not a number"});
+    } catch (const std::out_of_range&) {
+      throw CaseError({c.where("measured.file") + ": \"" + file + "\" holds a number out of range"});
+    } catch (const std::runtime_error& e) {
+      std::string why = e.what();
+      const std::string prefix = p.string() + ": ";
+      if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+      throw CaseError({c.where("measured.file") + ": \"" + file + "\" is not a measured-data table: " + why});
     }
   }
   o.result["measured_points"] = measured;

@@ -8,9 +8,11 @@
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/lqr_margins.hpp"
 #include "walters/towed/modal_control.hpp"
+#include "walters/towed/open_loop_modes.hpp"
 #include "walters/towed/spring_stiffness.hpp"
 #include "walters/towed/towed_state_space.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace walters::cli {
@@ -37,7 +39,6 @@ Schema towed_schema() {
       number("mass.aft_pitch_inertia_kg_m2", "kg m^2", positive(), std::nullopt,
              "pitch inertia B_A of the aft body about the hinge"),
       number("mass.hinge_offset_c1_m", "m", any_finite(), 0.0, "hinge offset c1 of B_1 = B_A + m_A c1 c3 (Section 3.3.1)"),
-      number("mass.tow_arm_c2_m", "m", any_finite(), 0.0, "moment arm c2 of the tow force about the c.g."),
       number("mass.aft_cg_c3_m", "m", any_finite(), std::nullopt, "hinge to aft body c.g., c3"),
       number("flight.air_density_kg_m3", "kg/m^3", positive(), std::nullopt, "air density rho"),
       number("flight.speed_m_s", "m/s", positive(), std::nullopt, "towing speed U0 = u0"),
@@ -63,7 +64,7 @@ Schema towed_schema() {
                   "stiffnesses of the flexible-mode table (with spring.k_N_m added); Figures 5-18 to 5-20"),
       number("gust_response.omega_min_rad_s", "rad/s", positive(), 0.1, "lowest frequency of the gust response"),
       number("gust_response.omega_max_rad_s", "rad/s", positive(), 1000.0, "highest frequency of the gust response"),
-      integer("gust_response.points", at_least(2), 500, "log-spaced frequencies of the gust response"),
+      integer("gust_response.points", {2.0, 100000.0, false, false}, 500, "log-spaced frequencies of the gust response"),
   };
   s.results = {
       {"A", "SI (Eq. 3.75)", "system matrix, rows in state order (u, w, theta, q, delta, nu)"},
@@ -77,10 +78,34 @@ Schema towed_schema() {
       {"derivatives", "SI", "dimensional stability and control derivatives (Section 5.2.1)"},
       {"short_period", "rad/s, N m", "rigid short-period eigenvalue and k = omega_d^2 B_A (the thesis's way of choosing k)"},
       {"designs", "SI", "eta_only and eta_and_xi: K, closed_loop_poles, margins (return difference, per-channel gain and phase margins; null = infinite)"},
-      {"flexible_mode_table", "rad/s, -, dB", "per k: frequency, damping ratio and gust peak of the flexible mode, open loop and both designs"},
+      {"flexible_mode_table", "rad/s, -, dB",
+       "per k: frequency, damping ratio and peak_dB (the largest |w/w_F| in [omega/2, 2 omega], also as band_max_dB "
+       "with band_max_omega_rad_s) of the flexible mode, open loop and both designs. open_loop is the mode named "
+       "bending by open_loop_modes (mode, poles, stable); omega_rad_s, damping and peak_dB are null when that mode "
+       "is not an oscillatory pair or the open loop is unstable. The designs' flexible mode is the closed-loop "
+       "eigenvalue of largest delta/nu share after scaling by the Bryson maxima"},
+      {"open_loop_poles", "1/s", "eigenvalues of A as [[re, im], ...]"},
+      {"open_loop_modes", "rad/s, -",
+       "the open-loop modes [{name, omega_rad_s, damping, poles, stable}], named by continuation from the rigid "
+       "body (u, w, theta, q: slow_rigid, short_period) and the bending deflection (delta, nu: bending), "
+       "independent of any weight and unit; a real root is its own mode (NAME_divergence or NAME_subsidence)"},
+      {"open_loop_stable", "-", "whether every open-loop pole has a negative real part"},
+      {"gust_peaks", "dB, rad/s",
+       "true maximum of |w/w_F| over [omega_min, omega_max] (refined between grid points) with its frequency, "
+       "for open_loop (null when the open loop is unstable: no steady response), eta_only and eta_and_xi; "
+       "at_range_edge = the maximum lies at an end of the range"},
   };
   s.cross_check = [](const Case& c) {
     std::vector<std::string> p;
+    const double B1 = c.num("mass.aft_pitch_inertia_kg_m2") +
+                      c.num("mass.aft_body_kg") * c.num("mass.hinge_offset_c1_m") * c.num("mass.aft_cg_c3_m");
+    if (B1 >= c.num("mass.pitch_inertia_kg_m2"))
+      p.push_back(c.where("mass.aft_pitch_inertia_kg_m2") + " must give B_1 = B_A + m_A c1 c3 < mass.pitch_inertia_kg_m2 = " +
+                  num(c.num("mass.pitch_inertia_kg_m2")) + " (the aft body's inertia is part of the vehicle's, Eq. (3.75)), got B_1 = " +
+                  num(B1));
+    if (c.list("flexible_mode_table.k_N_m").size() > 1000)
+      p.push_back(c.where("flexible_mode_table.k_N_m") + " must hold at most 1000 stiffnesses, got " +
+                  std::to_string(c.list("flexible_mode_table.k_N_m").size()));
     if (c.num("mass.aft_body_kg") >= c.num("mass.vehicle_kg"))
       p.push_back(c.where("mass.aft_body_kg") + " must be < mass.vehicle_kg = " + num(c.num("mass.vehicle_kg")) +
                   " (the aft body is part of the vehicle), got " + num(c.num("mass.aft_body_kg")));
@@ -97,7 +122,7 @@ TowedCase towed_case(const Case& c) {
   t.geometry = {c.num("fore_ring.radius_m"), c.num("fore_ring.chord_m"), c.num("fore_ring.arm_m"),
                 c.num("aft_ring.radius_m"),  c.num("aft_ring.chord_m"),  c.num("aft_ring.arm_m")};
   t.body = {c.num("mass.vehicle_kg"),           c.num("mass.aft_body_kg"),     c.num("mass.pitch_inertia_kg_m2"),
-            c.num("mass.aft_pitch_inertia_kg_m2"), c.num("mass.hinge_offset_c1_m"), c.num("mass.tow_arm_c2_m"),
+            c.num("mass.aft_pitch_inertia_kg_m2"), c.num("mass.hinge_offset_c1_m"), 0.0 /* c2 = 0: Section 3.3.1 linearises (3.75) towed at the c.g. */,
             c.num("mass.aft_cg_c3_m")};
   t.flight = {c.num("flight.air_density_kg_m3"), c.num("flight.speed_m_s"), c.num("flight.lift_N"),
               c.num("flight.zero_lift_drag_coefficient")};
@@ -128,6 +153,86 @@ nlohmann::ordered_json margins_json(const walters::control::LqrMargins& m) {
                   {"phase_margin_deg", finite_or_null(c.phase_margin_deg)}});
   j["channels"] = ch;
   return j;
+}
+
+// The open-loop bending mode for the flexible-mode table: the oscillatory mode whose name
+// contains "bending" (else its real roots), and its gust band maximum when the loop is stable.
+struct OpenBending {
+  std::string name, shown;
+  std::vector<std::complex<double>> poles;
+  double omega = std::nan(""), damping = std::nan(""), band_max_db = std::nan(""), band_max_omega = std::nan("");
+};
+
+OpenBending open_bending(const std::vector<walters::control::NamedMode>& modes, const StateSpace& s, bool stable) {
+  OpenBending b;
+  const walters::control::NamedMode* pair = nullptr;
+  for (const auto& m : modes)
+    if (m.poles.size() == 2 && m.name.find("bending") != std::string::npos && (!pair || m.name == "bending")) pair = &m;
+  if (pair) {
+    b.name = pair->name;
+    b.poles = pair->poles;
+    b.omega = pair->omega_rad_s;
+    b.damping = pair->damping;
+    b.shown = pair->name;
+    if (stable) {
+      const Eigen::VectorXd om = walters::control::logspace_omega(b.omega / 2.0, 2.0 * b.omega, 400);
+      const Eigen::VectorXcd h = gust_to_w_response(s.A, s.L, om);
+      Eigen::Index j = 0;
+      h.cwiseAbs().maxCoeff(&j);
+      b.band_max_db = walters::control::magnitude_db(h(j));
+      b.band_max_omega = om(j);
+    }
+    return b;
+  }
+  for (const auto& m : modes)
+    if (m.name.find("bending") != std::string::npos) {
+      b.name += (b.name.empty() ? "" : ", ") + m.name;
+      b.poles.insert(b.poles.end(), m.poles.begin(), m.poles.end());
+      b.shown += (b.shown.empty() ? "real: " : ", ") + num(m.poles.front().real(), 4) + " (" + m.name + ")";
+    }
+  return b;
+}
+
+// The largest |w/w_F| of a curve: the grid maximum, refined by golden-section search on log
+// omega between its neighbours (the grid's end when the maximum lies there).
+struct GustPeak {
+  double db = std::nan(""), omega = std::nan("");
+  bool at_edge = false;
+};
+
+GustPeak gust_peak(const Eigen::MatrixXd& A, const Eigen::VectorXd& L, const Eigen::VectorXd& omega, const Eigen::VectorXd& db) {
+  Eigen::Index j = 0;
+  db.maxCoeff(&j);
+  GustPeak p{db(j), omega(j), j == 0 || j == omega.size() - 1};
+  if (p.at_edge) return p;
+  auto f = [&](double lw) {
+    const Eigen::VectorXd w = Eigen::VectorXd::Constant(1, std::exp(lw));
+    return walters::control::magnitude_db(gust_to_w_response(A, L, w)(0));
+  };
+  double lo = std::log(omega(j - 1)), hi = std::log(omega(j + 1));
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 60 && hi - lo > 1e-12; ++it) {
+    if (f1 > f2) {
+      hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
+    } else {
+      lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2);
+    }
+  }
+  const double best = f1 > f2 ? x1 : x2, fb = std::max(f1, f2);
+  if (fb > p.db) {
+    p.db = fb;
+    p.omega = std::exp(best);
+  }
+  return p;
+}
+
+nlohmann::ordered_json peak_json(const GustPeak& p) {
+  return {{"peak_dB", p.db}, {"omega_rad_s", p.omega}, {"at_range_edge", p.at_edge}};
+}
+
+std::string peak_cells(const GustPeak& p) {
+  return num(p.db, 4) + " | " + num(p.omega, 4) + (p.at_edge ? " (end of the range)" : "");
 }
 
 Eigen::MatrixXd control_weight(const BrysonMaxima& w, ControlSet set) {
@@ -188,6 +293,14 @@ Outcome run_towed(const Case& c) {
   }
   r["designs"] = designs;
 
+  // Open-loop modes, named by continuation from the rigid and bending subsystems.
+  const auto modes = open_loop_modes(s.A);
+  const Eigen::VectorXcd open_poles = Eigen::MatrixXd(s.A).eigenvalues();
+  const bool open_stable = std::all_of(modes.begin(), modes.end(), [](const auto& m) { return m.stable; });
+  r["open_loop_poles"] = complex_json(open_poles);
+  r["open_loop_modes"] = modes_json(modes);
+  r["open_loop_stable"] = open_stable;
+
   // Flexible-mode table over the stiffnesses.
   std::vector<double> ks = t.table_k;
   ks.push_back(t.k);
@@ -200,24 +313,38 @@ Outcome run_towed(const Case& c) {
             {}, 0, {2, 5, 8},
             "set xlabel 'spring stiffness k (N m)'\nset ylabel 'damping ratio of the flexible mode'\nset key top left",
             "lp", {}};
-  std::string md_table = "| k (N m) | open ω (rad/s) | open ζ | η only ω | η only ζ | η only peak (dB) | η, ξ ω | η, ξ ζ | η, ξ peak (dB) |\n"
-                         "|---|---|---|---|---|---|---|---|---|\n";
+  std::string md_table = "| k (N m) | open-loop bending mode | open ω (rad/s) | open ζ | η only ω | η only ζ | η only band max (dB) | η, ξ ω | η, ξ ζ | η, ξ band max (dB) |\n"
+                         "|---|---|---|---|---|---|---|---|---|---|\n";
+  FlexibleMode at_k_eta{}, at_k_both{};
   for (double k : ks) {
     const StateSpace sk = towed_state_space(t.body, sf, a.d, k);
     const auto e1 = modal_lqr(sk, t.maxima, ControlSet::eta_only);
     const auto e2 = modal_lqr(sk, t.maxima, ControlSet::eta_and_xi);
-    const Eigen::MatrixXd A_open = sk.A;
-    const auto fo = flexible_mode(A_open, sk.L, t.maxima);
+    const auto mk = open_loop_modes(sk.A);
+    const bool stable_k = std::all_of(mk.begin(), mk.end(), [](const auto& m) { return m.stable; });
     const auto f1 = flexible_mode(e1.A_closed, sk.L, t.maxima);
     const auto f2 = flexible_mode(e2.A_closed, sk.L, t.maxima);
+    if (k == t.k) {
+      at_k_eta = f1;
+      at_k_both = f2;
+    }
+    const OpenBending ob = open_bending(mk, sk, stable_k);
     auto mode = [](const FlexibleMode& f) {
-      return nlohmann::ordered_json{{"omega_rad_s", f.frequency}, {"damping", f.damping}, {"peak_dB", f.peak_gain_db}};
+      return nlohmann::ordered_json{{"omega_rad_s", f.frequency}, {"damping", f.damping}, {"peak_dB", f.peak_gain_db},
+                                    {"band_max_dB", f.peak_gain_db}, {"band_max_omega_rad_s", f.peak_frequency}};
     };
-    table.push_back({{"k_N_m", k}, {"open_loop", mode(fo)}, {"eta_only", mode(f1)}, {"eta_and_xi", mode(f2)}});
-    ft.rows.push_back({k, fo.frequency, fo.damping, fo.peak_gain_db, f1.frequency, f1.damping, f1.peak_gain_db,
+    auto or_null = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+    nlohmann::ordered_json open{{"omega_rad_s", or_null(ob.omega)}, {"damping", or_null(ob.damping)},
+                                {"peak_dB", or_null(ob.band_max_db)}, {"band_max_dB", or_null(ob.band_max_db)},
+                                {"band_max_omega_rad_s", or_null(ob.band_max_omega)}, {"mode", ob.name},
+                                {"poles", nlohmann::ordered_json::array()}, {"stable", stable_k}};
+    for (const auto& z : ob.poles) open["poles"].push_back({z.real(), z.imag()});
+    table.push_back({{"k_N_m", k}, {"open_loop", open}, {"eta_only", mode(f1)}, {"eta_and_xi", mode(f2)}});
+    ft.rows.push_back({k, ob.omega, ob.damping, ob.band_max_db, f1.frequency, f1.damping, f1.peak_gain_db,
                        f2.frequency, f2.damping, f2.peak_gain_db});
-    md_table += "| " + num(k) + " | " + num(fo.frequency, 4) + " | " + num(fo.damping, 3) + " | " + num(f1.frequency, 4) +
-                " | " + num(f1.damping, 3) + " | " + num(f1.peak_gain_db, 3) + " | " + num(f2.frequency, 4) + " | " +
+    md_table += "| " + num(k) + " | " + ob.shown + " | " + (std::isfinite(ob.omega) ? num(ob.omega, 4) : "-") + " | " +
+                (std::isfinite(ob.damping) ? num(ob.damping, 3) : "-") + " | " + num(f1.frequency, 4) + " | " +
+                num(f1.damping, 3) + " | " + num(f1.peak_gain_db, 3) + " | " + num(f2.frequency, 4) + " | " +
                 num(f2.damping, 3) + " | " + num(f2.peak_gain_db, 3) + " |\n";
   }
   r["flexible_mode_table"] = table;
@@ -228,13 +355,42 @@ Outcome run_towed(const Case& c) {
   const Eigen::VectorXcd h0 = gust_to_w_response(A_open, s.L, omega);
   const Eigen::VectorXcd h1 = gust_to_w_response(d_eta.A_closed, s.L, omega);
   const Eigen::VectorXcd h2 = gust_to_w_response(d_both.A_closed, s.L, omega);
-  Figure fg{"gust_response", "Towed vehicle gust response w/w_F (Figures 5-18 to 5-20)",
-            {"omega_rad_s", "open_loop_dB", "eta_only_dB", "eta_xi_dB"}, {}, 0, {1, 2, 3},
+  Figure fg{"gust_response",
+            std::string("Towed vehicle gust response w/w_F (Figures 5-18 to 5-20)") +
+                (open_stable ? "" : "; open loop unstable: not drawn"),
+            {"omega_rad_s", "open_loop_dB", "eta_only_dB", "eta_xi_dB"}, {}, 0,
+            open_stable ? std::vector<int>{1, 2, 3} : std::vector<int>{2, 3},
             "set logscale x\nset xlabel 'frequency (rad/s)'\nset ylabel '|w/w_F| (dB)'\nset key bottom left", "l", {}};
-  for (Eigen::Index j = 0; j < omega.size(); ++j)
-    fg.rows.push_back({omega(j), walters::control::magnitude_db(h0(j)), walters::control::magnitude_db(h1(j)),
-                       walters::control::magnitude_db(h2(j))});
+  Eigen::VectorXd db0(omega.size()), db1(omega.size()), db2(omega.size());
+  for (Eigen::Index j = 0; j < omega.size(); ++j) {
+    db0(j) = walters::control::magnitude_db(h0(j));
+    db1(j) = walters::control::magnitude_db(h1(j));
+    db2(j) = walters::control::magnitude_db(h2(j));
+    fg.rows.push_back({omega(j), db0(j), db1(j), db2(j)});
+  }
   o.figures = {fg, ft};
+  const GustPeak p0 = open_stable ? gust_peak(A_open, s.L, omega, db0) : GustPeak{};
+  const GustPeak p1 = gust_peak(d_eta.A_closed, s.L, omega, db1);
+  const GustPeak p2 = gust_peak(d_both.A_closed, s.L, omega, db2);
+  r["gust_peaks"] = {{"open_loop", open_stable ? peak_json(p0) : nlohmann::ordered_json()},
+                     {"eta_only", peak_json(p1)},
+                     {"eta_and_xi", peak_json(p2)}};
+
+  // Quantities a sweep summarises.
+  auto max_re = [](const Eigen::VectorXcd& v) { return v.real().maxCoeff(); };
+  const OpenBending ob_k = open_bending(modes, s, open_stable);
+  o.summary = {{"open_loop_max_real_part", "1/s", max_re(open_poles)},
+               {"eta_only_max_real_part", "1/s", max_re(d_eta.closed_loop_poles)},
+               {"eta_and_xi_max_real_part", "1/s", max_re(d_both.closed_loop_poles)},
+               {"open_loop_bending_omega", "rad/s", ob_k.omega},
+               {"eta_only_flexible_omega", "rad/s", at_k_eta.frequency},
+               {"eta_and_xi_flexible_omega", "rad/s", at_k_both.frequency},
+               {"open_loop_bending_damping", "-", ob_k.damping},
+               {"eta_only_flexible_damping", "-", at_k_eta.damping},
+               {"eta_and_xi_flexible_damping", "-", at_k_both.damping},
+               {"open_loop_gust_peak", "dB", p0.db},
+               {"eta_only_gust_peak", "dB", p1.db},
+               {"eta_and_xi_gust_peak", "dB", p2.db}};
 
   // Report.
   const std::vector<std::string> states{"u", "w", "θ", "q", "δ", "ν"};
@@ -245,22 +401,33 @@ Outcome run_towed(const Case& c) {
   md += "| C_Lv | " + num(a.C_Lv) + " | - |\n| (dC_L/dα)_v | " + num(a.slope_vehicle) + " | 1/rad |\n";
   md += "| C_Dv | " + num(a.C_Dv) + " | - |\n| D_v | " + num(a.D_v) + " | N |\n";
   md += "| dC_M/dξ (thin aerofoil, E = " + num(t.flap_chord_ratio) + ") | " + num(dcm) + " | 1/rad |\n";
-  md += "| rigid short period λ | " + num(lam.real()) + " ± " + num(lam.imag()) + "i | 1/s |\n";
+  md += "| rigid short period λ | " + pole_text(lam) + " | 1/s |\n";
   md += "| k = ω_d² B_A | " + num(spring_stiffness(lam.imag(), t.body.B_A)) + " | N m |\n\n";
   md += "### Linear model, Eq. (3.75), k = " + num(t.k) + " N m\n\nA:\n\n" + markdown_matrix(s.A, states, states);
   md += "\nB:\n\n" + markdown_matrix(s.B, states, {"η", "ξ"}) + "\nL:\n\n" + markdown_matrix(s.L, states, {"w_F"});
+  md += "\n### Open loop (no control), k = " + num(t.k) + " N m\n\n";
+  md += open_loop_markdown(modes, "rigid body (u, w, θ, q) and bending deflection (δ, ν)",
+                           "An unstable system has no steady response to a sinusoidal gust, so its |w/w_F| is neither "
+                           "drawn in `figures/gust_response` nor given a peak.");
   md += "\n### LQR designs (Bryson weights)\n\n";
   for (const auto& [name, dd] : {std::pair<std::string, const ModalDesign*>{"η only", &d_eta}, {"η and ξ", &d_both}}) {
     md += "**" + name + "**: gain K\n\n" +
           markdown_matrix(dd->G, dd->G.rows() == 1 ? std::vector<std::string>{"η"} : std::vector<std::string>{"η", "ξ"}, states);
     md += "\nclosed-loop poles (1/s):";
     for (Eigen::Index i = 0; i < dd->closed_loop_poles.size(); ++i)
-      md += std::string(i ? ", " : " ") + num(dd->closed_loop_poles(i).real(), 5) +
-            (dd->closed_loop_poles(i).imag() >= 0 ? " + " : " − ") + num(std::abs(dd->closed_loop_poles(i).imag()), 5) + "i";
+      md += std::string(i ? ", " : " ") + pole_text(dd->closed_loop_poles(i));
     md += "\n\n";
   }
-  md += "### Flexible mode (frequency, damping, gust peak)\n\n" + md_table +
-        "\nFigures: `figures/gust_response.csv|svg`, `figures/towed_flexible_mode_table.csv|svg`.\n";
+  md += "### Gust response peaks (largest |w/w_F| over " + num(t.omega_min) + " to " + num(t.omega_max) + " rad/s)\n\n"
+        "| system | peak (dB) | at ω (rad/s) |\n|---|---|---|\n";
+  md += "| open loop | " + (open_stable ? peak_cells(p0) : std::string("unstable: no response | -")) + " |\n";
+  md += "| η only | " + peak_cells(p1) + " |\n| η and ξ | " + peak_cells(p2) + " |\n\n";
+  md += "### Flexible mode (frequency, damping, gust band maximum)\n\n" + md_table +
+        "\nThe open-loop columns are the mode named bending above (its ω and ζ are left blank when it is not an "
+        "oscillatory pair); the designs' flexible mode is the closed-loop eigenvalue of largest δ/ν share after "
+        "scaling by the Bryson maxima. \"Band max\" is the largest |w/w_F| in [ω/2, 2ω] of that mode, not the "
+        "curve's peak (see the gust response peaks).\n"
+        "\nFigures: `figures/gust_response.csv|svg|png`, `figures/towed_flexible_mode_table.csv|svg|png`.\n";
   return o;
 }
 

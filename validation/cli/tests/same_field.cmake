@@ -1,0 +1,31 @@
+# Metamorphic test: a field of result.json that physics says does not depend on some inputs
+# (e.g. the open-loop modes on the Bryson weights) is the same, text for text, in two runs.
+#   -DWALTERS=<exe> -DWORK=<dir> -DCASE=<case> -DARGS_A=<|-separated> -DARGS_B=<|-separated>
+#   -DFIELDS=<|-separated top-level fields> [-DDIFFER=<field that must differ>]
+file(REMOVE_RECURSE "${WORK}")
+string(REPLACE "|" ";" ARGS_A "${ARGS_A}")
+string(REPLACE "|" ";" ARGS_B "${ARGS_B}")
+string(REPLACE "|" ";" FIELDS "${FIELDS}")
+foreach(run a b)
+  execute_process(COMMAND "${WALTERS}" run "${CASE}" ${ARGS_${run}} --out "${WORK}/${run}" --no-figures RESULT_VARIABLE rc
+                  ERROR_VARIABLE e)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "run ${run} failed (${rc}): ${e}")
+  endif()
+  file(READ "${WORK}/${run}/result.json" json_${run})
+endforeach()
+foreach(f IN LISTS FIELDS)
+  string(JSON va GET "${json_a}" ${f})
+  string(JSON vb GET "${json_b}" ${f})
+  if(NOT va STREQUAL vb)
+    message(FATAL_ERROR "${f} differs:\n${va}\n---\n${vb}")
+  endif()
+  message(STATUS "${f} identical: ${va}")
+endforeach()
+if(DEFINED DIFFER)
+  string(JSON va GET "${json_a}" ${DIFFER})
+  string(JSON vb GET "${json_b}" ${DIFFER})
+  if(va STREQUAL vb)
+    message(FATAL_ERROR "${DIFFER} is the same in both runs: the change of inputs did nothing")
+  endif()
+endif()
