@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 namespace walters::cli {
 
@@ -235,6 +237,70 @@ std::string peak_cells(const GustPeak& p) {
   return num(p.db, 4) + " | " + num(p.omega, 4) + (p.at_edge ? " (end of the range)" : "");
 }
 
+// One row of the flexible-mode table: the designs at stiffness k (given when they are the
+// model's own), the open-loop bending mode and the designs' flexible modes.
+struct TableRow {
+  nlohmann::ordered_json json;
+  std::vector<double> figure;
+  std::string markdown;
+  FlexibleMode f1, f2;
+};
+
+TableRow table_row(const TowedCase& t, double k, const StateSpace& sk, const ModalDesign* e1, const ModalDesign* e2) {
+  const auto mk = open_loop_modes(sk.A);
+  const bool stable_k = std::all_of(mk.begin(), mk.end(), [](const auto& m) { return m.stable; });
+  TableRow row;
+  row.f1 = flexible_mode(e1->A_closed, sk.L, t.maxima);
+  row.f2 = flexible_mode(e2->A_closed, sk.L, t.maxima);
+  const OpenBending ob = open_bending(mk, sk, stable_k);
+  auto mode = [](const FlexibleMode& f) {
+    return nlohmann::ordered_json{{"omega_rad_s", f.frequency}, {"damping", f.damping}, {"peak_dB", f.peak_gain_db},
+                                  {"band_max_dB", f.peak_gain_db}, {"band_max_omega_rad_s", f.peak_frequency}};
+  };
+  auto or_null = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+  nlohmann::ordered_json open{{"omega_rad_s", or_null(ob.omega)}, {"damping", or_null(ob.damping)},
+                              {"peak_dB", or_null(ob.band_max_db)}, {"band_max_dB", or_null(ob.band_max_db)},
+                              {"band_max_omega_rad_s", or_null(ob.band_max_omega)}, {"mode", ob.name},
+                              {"poles", nlohmann::ordered_json::array()}, {"stable", stable_k}};
+  for (const auto& z : ob.poles) open["poles"].push_back({z.real(), z.imag()});
+  const FlexibleMode &f1 = row.f1, &f2 = row.f2;
+  row.json = {{"k_N_m", k}, {"open_loop", open}, {"eta_only", mode(f1)}, {"eta_and_xi", mode(f2)}};
+  row.figure = {k, ob.omega, ob.damping, ob.band_max_db, f1.frequency, f1.damping, f1.peak_gain_db,
+                f2.frequency, f2.damping, f2.peak_gain_db};
+  row.markdown = "| " + num(k) + " | " + ob.shown + " | " + (std::isfinite(ob.omega) ? num(ob.omega, 4) : "-") + " | " +
+                 (std::isfinite(ob.damping) ? num(ob.damping, 3) : "-") + " | " + num(f1.frequency, 4) + " | " +
+                 num(f1.damping, 3) + " | " + num(f1.peak_gain_db, 3) + " | " + num(f2.frequency, 4) + " | " +
+                 num(f2.damping, 3) + " | " + num(f2.peak_gain_db, 3) + " |\n";
+  return row;
+}
+
+// The table's rows at the listed stiffnesses recur unchanged through a sweep of any other key
+// that leaves the model alone (spring.k_N_m itself, gust_response.*): computed once per process
+// for each distinct set of inputs they depend on (a pure function of those, so bit for bit the
+// same), at most 4096 kept.
+TableRow cached_table_row(const TowedCase& t, const SteadyFlight& sf, const StabilityDerivatives& d, double k) {
+  static std::mutex mutex;
+  static std::map<std::vector<double>, TableRow> cache;
+  const auto& b = t.body;
+  const auto& x = t.maxima;
+  const std::vector<double> key{b.m, b.m_A, b.B, b.B_A, b.c1, b.c2, b.c3, sf.u0, sf.L_v, sf.D_v,
+                                d.X_u, d.X_w, d.Z_u, d.Z_w, d.Z_delta, d.M_w, d.M_q, d.M_delta, d.M_nu, d.M_eta, d.M_xi,
+                                d.M_Aw, d.M_Aq, d.M_Adelta, d.M_Anu, d.M_Axi,
+                                x.u, x.w, x.theta, x.q, x.delta, x.nu, x.eta, x.xi, x.rho, k};
+  {
+    const std::lock_guard lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  const StateSpace sk = towed_state_space(t.body, sf, d, k);
+  const auto e1 = modal_lqr(sk, t.maxima, ControlSet::eta_only);
+  const auto e2 = modal_lqr(sk, t.maxima, ControlSet::eta_and_xi);
+  TableRow row = table_row(t, k, sk, &e1, &e2);
+  const std::lock_guard lock(mutex);
+  if (cache.size() >= 4096) cache.clear();
+  cache.emplace(key, row);
+  return row;
+}
+
 Eigen::MatrixXd control_weight(const BrysonMaxima& w, ControlSet set) {
   const int m = set == ControlSet::eta_only ? 1 : 2;
   Eigen::MatrixXd r = Eigen::MatrixXd::Zero(m, m);
@@ -317,35 +383,14 @@ Outcome run_towed(const Case& c) {
                          "|---|---|---|---|---|---|---|---|---|---|\n";
   FlexibleMode at_k_eta{}, at_k_both{};
   for (double k : ks) {
-    const StateSpace sk = towed_state_space(t.body, sf, a.d, k);
-    const auto e1 = modal_lqr(sk, t.maxima, ControlSet::eta_only);
-    const auto e2 = modal_lqr(sk, t.maxima, ControlSet::eta_and_xi);
-    const auto mk = open_loop_modes(sk.A);
-    const bool stable_k = std::all_of(mk.begin(), mk.end(), [](const auto& m) { return m.stable; });
-    const auto f1 = flexible_mode(e1.A_closed, sk.L, t.maxima);
-    const auto f2 = flexible_mode(e2.A_closed, sk.L, t.maxima);
+    const TableRow row = k == t.k ? table_row(t, k, s, &d_eta, &d_both) : cached_table_row(t, sf, a.d, k);
     if (k == t.k) {
-      at_k_eta = f1;
-      at_k_both = f2;
+      at_k_eta = row.f1;
+      at_k_both = row.f2;
     }
-    const OpenBending ob = open_bending(mk, sk, stable_k);
-    auto mode = [](const FlexibleMode& f) {
-      return nlohmann::ordered_json{{"omega_rad_s", f.frequency}, {"damping", f.damping}, {"peak_dB", f.peak_gain_db},
-                                    {"band_max_dB", f.peak_gain_db}, {"band_max_omega_rad_s", f.peak_frequency}};
-    };
-    auto or_null = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
-    nlohmann::ordered_json open{{"omega_rad_s", or_null(ob.omega)}, {"damping", or_null(ob.damping)},
-                                {"peak_dB", or_null(ob.band_max_db)}, {"band_max_dB", or_null(ob.band_max_db)},
-                                {"band_max_omega_rad_s", or_null(ob.band_max_omega)}, {"mode", ob.name},
-                                {"poles", nlohmann::ordered_json::array()}, {"stable", stable_k}};
-    for (const auto& z : ob.poles) open["poles"].push_back({z.real(), z.imag()});
-    table.push_back({{"k_N_m", k}, {"open_loop", open}, {"eta_only", mode(f1)}, {"eta_and_xi", mode(f2)}});
-    ft.rows.push_back({k, ob.omega, ob.damping, ob.band_max_db, f1.frequency, f1.damping, f1.peak_gain_db,
-                       f2.frequency, f2.damping, f2.peak_gain_db});
-    md_table += "| " + num(k) + " | " + ob.shown + " | " + (std::isfinite(ob.omega) ? num(ob.omega, 4) : "-") + " | " +
-                (std::isfinite(ob.damping) ? num(ob.damping, 3) : "-") + " | " + num(f1.frequency, 4) + " | " +
-                num(f1.damping, 3) + " | " + num(f1.peak_gain_db, 3) + " | " + num(f2.frequency, 4) + " | " +
-                num(f2.damping, 3) + " | " + num(f2.peak_gain_db, 3) + " |\n";
+    table.push_back(row.json);
+    ft.rows.push_back(row.figure);
+    md_table += row.markdown;
   }
   r["flexible_mode_table"] = table;
 

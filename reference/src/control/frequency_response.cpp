@@ -23,28 +23,51 @@ void check_index(const FrequencyResponse& f, Eigen::Index out, Eigen::Index in) 
                               " response, got (" + std::to_string(out) + ", " + std::to_string(in) + ")");
 }
 
+// a / b by Smith's algorithm (no overflow of |b|^2; b finite and non-zero).
+inline std::complex<double> smith_divide(std::complex<double> a, std::complex<double> b) {
+  const double br = b.real(), bi = b.imag();
+  if (std::abs(br) >= std::abs(bi)) {
+    const double r = bi / br, d = br + bi * r;
+    return {(a.real() + a.imag() * r) / d, (a.imag() - a.real() * r) / d};
+  }
+  const double r = br / bi, d = bi + br * r;
+  return {(a.real() * r + a.imag()) / d, (a.imag() * r - a.real()) / d};
+}
+
 // Solves (s I - H) X = Y in place for upper Hessenberg H (partial pivoting between adjacent
-// rows). Returns the smallest |pivot| relative to the matrix scale.
+// rows, by |re| + |im| as LAPACK's cabs1). Returns the smallest |pivot|. The divisions and
+// the back substitution are written out: the library calls of C's complex division and
+// multiplication (__divdc3, __muldc3) cost more than the whole O(n^2) solve.
 double hessenberg_solve(const Eigen::MatrixXd& h, std::complex<double> s, Eigen::MatrixXcd& m,
                         Eigen::MatrixXcd& y) {
   const Eigen::Index n = h.rows();
   m = -h.cast<std::complex<double>>();
   m.diagonal().array() += s;
-  double smallest = std::numeric_limits<double>::infinity();
+  auto cabs1 = [](std::complex<double> z) { return std::abs(z.real()) + std::abs(z.imag()); };
   for (Eigen::Index k = 0; k + 1 < n; ++k) {
-    if (std::abs(m(k + 1, k)) > std::abs(m(k, k))) {
+    if (cabs1(m(k + 1, k)) > cabs1(m(k, k))) {
       m.row(k).tail(n - k).swap(m.row(k + 1).tail(n - k));
       y.row(k).swap(y.row(k + 1));
     }
     if (m(k + 1, k) == 0.0) continue;
-    const std::complex<double> l = m(k + 1, k) / m(k, k);
+    const std::complex<double> l = smith_divide(m(k + 1, k), m(k, k));
     m.row(k + 1).tail(n - k - 1) -= l * m.row(k).tail(n - k - 1);
     m(k + 1, k) = 0.0;
     y.row(k + 1) -= l * y.row(k);
   }
+  double smallest = std::numeric_limits<double>::infinity();
   for (Eigen::Index k = 0; k < n; ++k) smallest = std::min(smallest, std::abs(m(k, k)));
   if (smallest == 0.0) return 0.0;
-  y = m.triangularView<Eigen::Upper>().solve(y);
+  for (Eigen::Index j = 0; j < y.cols(); ++j)
+    for (Eigen::Index k = n - 1; k >= 0; --k) {
+      double re = y(k, j).real(), im = y(k, j).imag();
+      for (Eigen::Index i = k + 1; i < n; ++i) {
+        const std::complex<double> a = m(k, i), x = y(i, j);
+        re -= a.real() * x.real() - a.imag() * x.imag();
+        im -= a.real() * x.imag() + a.imag() * x.real();
+      }
+      y(k, j) = smith_divide({re, im}, m(k, k));
+    }
   return smallest;
 }
 

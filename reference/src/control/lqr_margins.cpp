@@ -19,6 +19,21 @@ constexpr const char* lqr_margins_ref = "Section 3.3.3 LQR margins";
 using cd = std::complex<double>;
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// Smallest singular value of a 1x1 or 2x2 matrix in closed form (scaled by its largest entry:
+// sigma_max^2 = (|F|_F^2 + sqrt(|F|_F^4 - 4|det F|^2))/2, sigma_min = |det F|/sigma_max, both to
+// the absolute accuracy eps |F| of an SVD); an SVD (zgesdd) otherwise.
+double smallest_singular_value(const Eigen::MatrixXcd& f) {
+  if (f.rows() == 1 && f.cols() == 1) return std::abs(f(0, 0));
+  if (f.rows() != 2 || f.cols() != 2) return linalg::complex_singular_values(f)(f.rows() - 1);
+  const double scale = f.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) return 0.0;
+  const Eigen::Matrix2cd g = f / scale;
+  const double fro2 = g.squaredNorm();
+  const double det = std::abs(g(0, 0) * g(1, 1) - g(0, 1) * g(1, 0));
+  const double smax = std::sqrt(0.5 * (fro2 + std::sqrt(std::max(0.0, fro2 * fro2 - 4.0 * det * det))));
+  return scale * det / smax;
+}
+
 bool hurwitz_c(const Eigen::MatrixXcd& m) {
   return (linalg::complex_eigenvalues(m).real().array() < 0.0).all();
 }
@@ -85,9 +100,11 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
   const Eigen::VectorXd grid_l = a_singular_at_zero ? Eigen::VectorXd(omega) : grid;
   const auto lfull = frequency_response(a, b, g, Eigen::MatrixXd::Zero(m, m), grid_l);
   out.min_return_difference = inf;
+  const Eigen::MatrixXcd ltc = lt.cast<cd>(), lt_invc = lt_inv.cast<cd>();
+  Eigen::MatrixXcd f(m, m);
   for (std::size_t k = 0; k < lfull.values.size(); ++k) {
-    const Eigen::MatrixXcd f = lt.cast<cd>() * (Eigen::MatrixXcd::Identity(m, m) + lfull.values[k]) * lt_inv.cast<cd>();
-    const double s = linalg::complex_singular_values(f)(m - 1);
+    f.noalias() = ltc * (Eigen::MatrixXcd::Identity(m, m) + lfull.values[k]) * lt_invc;
+    const double s = smallest_singular_value(f);
     if (s < out.min_return_difference) {
       out.min_return_difference = s;
       out.omega_at_min = grid_l(static_cast<Eigen::Index>(k));
