@@ -118,7 +118,7 @@ if(WALTERS_BUILD_TESTS)
                    CASE ${towed} ARGS "--set|bryson.u_m_s=1e-200")
   # check validates what run validates (physics domains included), exit 1, nothing written
   walters_cli_test(bad.check_speed_huge 1 "outside the domain" MODE check CASE ${towed} ARGS "--set|flight.speed_m_s=1e200")
-  walters_cli_test(bad.check_speed_tiny 1 "outside the domain|must be" MODE check CASE ${towed} ARGS "--set|flight.speed_m_s=1e-6")
+  walters_cli_test(numerical.check_speed_tiny 3 "numerical failure: Section 3.3.3 CARE" MODE check CASE ${towed} ARGS "--set|flight.speed_m_s=1e-6")
   walters_cli_test(bad.aft_inertia_above_vehicle 1 "must give B_1 = B_A \\+ m_A c1 c3 < mass.pitch_inertia_kg_m2 = 3.2"
                    MODE check CASE ${towed} ARGS "--set|mass.aft_pitch_inertia_kg_m2=4")
   walters_cli_test(bad.aft_inertia_equal 1 "must give B_1" MODE check CASE ${towed} ARGS "--set|mass.aft_pitch_inertia_kg_m2=3.2")
@@ -126,7 +126,7 @@ if(WALTERS_BUILD_TESTS)
                    MODE check BASE ${planform} FROM "[surfaces.FVS]" TO "[surfaces.\"F|VS\"]")
   walters_cli_test(bad.measured_folder 1 "key 'measured.file' must name an existing file .*not a regular file"
                    MODE check CASE ${WALTERS_CASES_DIR}/ring_wing.toml ARGS "--set|measured.file=\".\"")
-  walters_cli_test(bad.points_too_many 1 "key 'gust_response.points' must be an integer, in \\[2, 100000\\]"
+  walters_cli_test(bad.points_too_many 1 "key 'gust_response.points' must be in \\[2, 1e\\+05\\], got 1e\\+08"
                    MODE check CASE ${towed} ARGS "--set|gust_response.points=100000000")
   walters_cli_test(bad.tow_arm_removed 1 "unknown key 'mass.tow_arm_c2_m'" MODE check CASE ${towed} ARGS "--set|mass.tow_arm_c2_m=0.1")
   # good runs

@@ -12,6 +12,7 @@
 #include "walters/control/modes_by_continuation.hpp"
 #include "walters/maglev/control_mixing.hpp"
 #include "walters/maglev/maglev_state_space.hpp"
+#include "walters/maglev/rigid_body_equations.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,6 +73,50 @@ const std::vector<ParameterKey>& parameter_keys() {
   return keys;
 }
 
+// The lateral open loop (states y, v, psi, r, phi, p; controls alpha_y, alpha_ya, alpha_ro; side
+// gust v_G): central differences of the rigid-body equations (3.76)-(3.87) about the rigid
+// longitudinal trim, controls and disturbances zero.
+struct LateralModel {
+  Eigen::MatrixXd A, B, G;
+};
+
+LateralModel lateral_model(const walters::maglev::MaglevParameters& p) {
+  namespace mg = walters::maglev;
+  const Eigen::VectorXd tr = mg::longitudinal_trim(p, mg::MaglevModel::rigid);
+  mg::MaglevState x0;
+  x0.z = tr(0);
+  x0.w = tr(1);
+  x0.theta = tr(2);
+  x0.q = tr(3);
+  x0.u = p.speed;
+  double mg::MaglevState::*const lateral[] = {&mg::MaglevState::y, &mg::MaglevState::v, &mg::MaglevState::psi,
+                                              &mg::MaglevState::r, &mg::MaglevState::phi, &mg::MaglevState::p};
+  const double h = 1e-6;
+  LateralModel m{Eigen::MatrixXd(6, 6), Eigen::MatrixXd(6, 3), Eigen::MatrixXd(6, 1)};
+  auto column = [&](Eigen::MatrixXd& out, int j, const auto& plus, const auto& minus) {
+    for (int i = 0; i < 6; ++i) out(i, j) = (plus.*lateral[i] - minus.*lateral[i]) / (2.0 * h);
+  };
+  for (int j = 0; j < 6; ++j) {
+    mg::MaglevState xp = x0, xm = x0;
+    xp.*lateral[j] += h;
+    xm.*lateral[j] -= h;
+    column(m.A, j, mg::rigid_body_rates(p, xp, {}, {}), mg::rigid_body_rates(p, xm, {}, {}));
+  }
+  double mg::MaglevControls::*const controls[] = {&mg::MaglevControls::alpha_y, &mg::MaglevControls::alpha_ya,
+                                                  &mg::MaglevControls::alpha_ro};
+  for (int j = 0; j < 3; ++j) {
+    mg::MaglevControls cp, cm;
+    cp.*controls[j] = h;
+    cm.*controls[j] = -h;
+    column(m.B, j, mg::rigid_body_rates(p, x0, cp, {}), mg::rigid_body_rates(p, x0, cm, {}));
+  }
+  mg::MaglevDisturbance dp, dm;
+  dp.v_gust = h;
+  dm.v_gust = -h;
+  column(m.G, 0, mg::rigid_body_rates(p, x0, {}, dp), mg::rigid_body_rates(p, x0, {}, dm));
+  return m;
+}
+
 } // namespace
 
 Schema maglev_schema() {
@@ -107,6 +152,11 @@ Schema maglev_schema() {
        "uncoupled heave (z, w), pitch (theta, q) and bending (delta, nu) subsystems, independent of any weight "
        "and unit; a real root is its own mode (NAME_divergence or NAME_subsidence)"},
       {"open_loop_stable", "-", "whether every open-loop pole has a negative real part"},
+      {"lateral", "SI (ft, s, rad)",
+       "the lateral open loop of the rigid vehicle (states y, v, psi, r, phi, p; central differences of Eqs. "
+       "(3.76)-(3.87) about the longitudinal trim): A, B (alpha_y, alpha_ya, alpha_ro), G (side gust v_G), open_loop_poles, "
+       "open_loop_modes named by continuation "
+       "from the uncoupled sway (y, v), yaw (psi, r) and roll (phi, p) subsystems"},
       {"track_step", "ft, rad", "peak |z - z_T| and the final z, theta (and delta) of the linear closed-loop step"},
       {"control_mixing", "-", "surface angles per control angle (6 x 5, Section 5.1.3)"},
   };
@@ -208,6 +258,16 @@ Outcome run_maglev(const Case& c) {
   const bool open_stable = std::all_of(modes.begin(), modes.end(), [](const auto& md) { return md.stable; });
   r["open_loop_modes"] = modes_json(modes);
   r["open_loop_stable"] = open_stable;
+  const LateralModel lat = lateral_model(p);
+  const Eigen::MatrixXd& a_lat = lat.A;
+  const auto lateral_modes = ctl::modes_by_continuation(a_lat, {{{0, 1}, {"sway"}}, {{2, 3}, {"yaw"}}, {{4, 5}, {"roll"}}});
+  r["lateral"] = {{"state_order", {"y", "v", "psi", "r", "phi", "p"}},
+                  {"controls", {"alpha_y", "alpha_ya", "alpha_ro"}},
+                  {"A", rows_json(a_lat)},
+                  {"B", rows_json(lat.B)},
+                  {"G", rows_json(lat.G)},
+                  {"open_loop_poles", complex_json(a_lat.eigenvalues())},
+                  {"open_loop_modes", modes_json(lateral_modes)}};
 
   // Track step, linear closed loop x' = A_cl x + G_zT z_T (deviation from trim), RK4.
   const Eigen::VectorXd gz = lin.G.col(0) * c.num("response.track_step_ft");
@@ -263,6 +323,7 @@ Outcome run_maglev(const Case& c) {
                {"closed_loop_max_real_part", "1/s", poles.real().maxCoeff()},
                {"peak_gap_change", "ft", peak},
                {"final_z", "ft", x(0)}};
+  for (const auto& m : lateral_modes) o.summary.push_back({"lateral_" + m.name + "_omega", "rad/s", m.omega_rad_s});
   for (const auto& m : modes) {
     o.summary.push_back({"open_loop_" + m.name + "_omega", "rad/s", m.omega_rad_s});
     o.summary.push_back({"open_loop_" + m.name + "_damping", "-", m.damping});
@@ -271,6 +332,8 @@ Outcome run_maglev(const Case& c) {
   md += "### Open-loop modes (no control)\n\n";
   md += open_loop_markdown(modes, flexible ? "heave (z, w), pitch (θ, q) and bending (δ, ν) subsystems"
                                            : "heave (z, w) and pitch (θ, q) subsystems", "");
+  md += "\n### Lateral open loop (rigid vehicle, no control)\n\n" +
+        open_loop_markdown(lateral_modes, "sway (y, v), yaw (ψ, r) and roll (φ, p) subsystems", "");
   md += "\n### Linear model (" + std::string(flexible ? "flexible, 7-DOF" : "rigid, 6-DOF") + "), longitudinal states\n\nA:\n\n" +
         markdown_matrix(lin.A, states, states) + "\nB:\n\n" + markdown_matrix(lin.B, states, controls) +
         "\n### LQR gain K (u = -K (x - trim))\n\n" + markdown_matrix(lq.G, controls, states) + "\nclosed-loop poles (1/s):";

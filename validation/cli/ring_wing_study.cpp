@@ -70,6 +70,7 @@ Outcome run_ring_wing(const Case& c) {
                       annular::lifting_line_lift_coefficient(ar, a), annular::alternate_lift_coefficient(ar, a), nan, nan});
   }
   std::size_t measured = 0;
+  bool no_match = false; // a table of other rings only
   const std::string file = c.text("measured.file");
   if (!file.empty()) {
     const std::filesystem::path p = c.file().parent_path() / file;
@@ -95,9 +96,8 @@ Outcome run_ring_wing(const Case& c) {
         f.rows.push_back({nan, nan, nan, nan, al, cl});
         ++measured;
       }
-      if (measured == 0)
-        throw std::runtime_error(rows == 0 ? "no data rows (expected a header with alpha_deg and cl, then rows)"
-                                           : "no row for this ring's aspect ratio " + num(ar, 4) + " (column aspect_ratio)");
+      if (rows == 0) throw std::runtime_error("no data rows (expected a header with alpha_deg and cl, then rows)");
+      if (measured == 0) no_match = true;
     } catch (const std::invalid_argument&) {
       throw CaseError({c.where("measured.file") + ": \"" + file + "\" holds a cell that is not a number"});
     } catch (const std::out_of_range&) {
@@ -117,7 +117,8 @@ Outcome run_ring_wing(const Case& c) {
              "| lifting line, Eq. (3.59) | " + num(ll) + " | " + num(q * S * ll) + " |\n"
              "| alternate lifting line (Weissinger) | " + num(alt) + " | " + num(q * S * alt) + " |\n\n"
              "Induced drag factor K = " + num(K) + " (C_Di = K C_L², Eq. (3.60)). Measured points plotted: " +
-             std::to_string(measured) + ".\n";
+             std::to_string(measured) +
+             (no_match ? " (`" + file + "` has no row for AR = " + num(ar, 4) + ": its aspect_ratio column lists other rings)" : "") + ".\n";
   return o;
 }
 
