@@ -278,7 +278,7 @@ void RunWriter::write_figures(std::vector<std::string>& warnings) {
     for (std::size_t fi = 0; fi < first.size(); ++fi) {
       const Figure& f = first[fi];
       std::vector<const Figure*> per_run;
-      Pending p{f.name, f.title + " (" + std::to_string(kept_.size()) + " representative runs)", "", {"run"}, {}};
+      Pending p{f.name, f.title + ", " + std::to_string(kept_.size()) + " runs", "", {"run"}, {}};
       p.columns.insert(p.columns.end(), f.columns.begin(), f.columns.end());
       for (std::size_t r = 0; r < kept_.size(); ++r) {
         if (kept_[r].outcome.figures.size() <= fi || kept_[r].outcome.figures[fi].columns != f.columns) {
@@ -338,7 +338,7 @@ void RunWriter::write_figures(std::vector<std::string>& warnings) {
         }
         p.body = "set view map\nset xlabel '" + gp_quote(plan_.axes[0].key) + "' noenhanced\nset ylabel '" +
                  gp_quote(plan_.axes[1].key) + "' noenhanced\nset cblabel '" + gp_quote(summary_units_[k]) +
-                 "' noenhanced\nset palette viridis\nsplot data u 1:2:3 w pm3d notitle";
+                 "' noenhanced\nset palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\nsplot data u 1:2:3 w pm3d notitle";
         figs.push_back(std::move(p));
       }
       figs.push_back({"sweep_summary", "Summary quantities of every run", "set xlabel '" + gp_quote(xlabel) +
@@ -361,6 +361,7 @@ void RunWriter::write_figures(std::vector<std::string>& warnings) {
   } catch (const std::exception&) {
     warnings.push_back("gnuplot failed (its message is above); figures skipped, the results are written");
   }
+  if (!warnings.empty()) return; // a failed render may leave partial SVGs: none is kept
   bool missing = false;
   for (const auto& name : names)
     for (const char* ext : {".svg", ".png"}) {

@@ -401,8 +401,8 @@ Outcome run_towed(const Case& c) {
   const Eigen::VectorXcd h1 = gust_to_w_response(d_eta.A_closed, s.L, omega);
   const Eigen::VectorXcd h2 = gust_to_w_response(d_both.A_closed, s.L, omega);
   Figure fg{"gust_response",
-            std::string("Towed vehicle gust response w/w_F (Figures 5-18 to 5-20)") +
-                (open_stable ? "" : "; open loop unstable: not drawn"),
+            std::string("Gust response w/w_F, Figures 5-18 to 5-20") +
+                (open_stable ? "" : " (open loop unstable: not drawn)"),
             {"omega_rad_s", "open_loop_dB", "eta_only_dB", "eta_xi_dB"}, {}, 0,
             open_stable ? std::vector<int>{1, 2, 3} : std::vector<int>{2, 3},
             "set logscale x\nset xlabel 'frequency (rad/s)'\nset ylabel '|w/w_F| (dB)'\nset key bottom left", "l", {}};
