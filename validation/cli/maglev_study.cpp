@@ -134,7 +134,8 @@ Schema maglev_schema() {
   s.keys.push_back(text("design.weight_bending", {"yes", "no"}, "yes",
                         "whether delta and nu enter the LQR state weight (flexible model)"));
   s.keys.push_back(number("response.track_step_ft", "ft", any_finite(), 0.1, "height of the track step z_T"));
-  s.keys.push_back(number("response.duration_s", "s", positive(), 5.0, "length of the track-step response"));
+  s.keys.push_back(number("response.duration_s", "s", {0.0, 600.0, true, false}, 5.0,
+                          "length of the track-step response (at most 600 s: the RK4 step follows the fastest pole)"));
   s.keys.push_back(number("response.f_min_hz", "Hz", positive(), 0.01, "lowest frequency of |z/z_T|"));
   s.keys.push_back(number("response.f_max_hz", "Hz", positive(), 10.0, "highest frequency of |z/z_T|"));
   s.results = {

@@ -37,16 +37,16 @@ const char* const exit_text =
     "4 output or I/O problem (nothing written).";
 
 const char* const sweep_text =
-    "A sweep (--set KEY=V1,V2,...; two such keys run their Cartesian product, the first key outer) "
-    "writes result.json as {\"study\", \"case_file\", \"runs\": [one object per run: \"inputs\" and the "
-    "study's fields], \"sweep\": {\"key\": the first swept key, \"values\": its value in each run, and for "
-    "two keys \"keys\": [both], \"run_values\": [[value of each key] per run]}}. report.md then holds a "
+    "A sweep (`--set KEY=V1,V2,...`; two such keys run their Cartesian product, the first key outer) "
+    "writes result.json as `{\"study\", \"case_file\", \"runs\": [one object per run: \"inputs\" and the "
+    "study's fields], \"sweep\": {\"key\": the first swept key, \"values\": its value in each run; for "
+    "two keys also \"keys\": [both], \"run_values\": [[value of each key] per run]}}`. report.md then holds a "
     "summary across runs and the results of at most 8 representative runs; figures/ holds the summary "
-    "quantities against the swept key (sweep_*.svg; two keys: a heat map per quantity, sweep_map_*.svg), "
-    "every run's summary quantities (sweep_summary.csv) and the curves of the representative runs.";
+    "quantities against the swept key (`sweep_UNIT.svg`; two keys: a heat map per quantity, `sweep_map_NAME.svg`), "
+    "every run's summary quantities (`sweep_summary.csv`) and the curves of the representative runs.";
 
 const char* const out_text =
-    "--out must be a new or empty folder, or one a previous `walters run` wrote (it holds walters-manifest.txt, "
+    "`--out` must be a new or empty folder, or one a previous `walters run` wrote (it holds `walters-manifest.txt`, "
     "the list of the files that run wrote). Only those files are replaced or removed; any other file in the "
     "folder is left alone, and a run that would overwrite one is refused (exit 4). The case file may not lie "
     "inside --out.";

@@ -52,8 +52,8 @@ std::string units_text() {
          "results compare with the printed numbers directly: planform (Table 5.1), wake (Section 5.1.2, Eq. (5.1)) "
          "and maglev (Section 5.1.1) in feet, slugs and seconds, as printed there; towed (Section 5.2.1) and "
          "ring_wing (Section 3.2.2, Figures 3-12 to 3-21) in SI, as printed there. Every dimensional key and "
-         "result field names its unit (_ft, _m, _slug, _kg, _rad_s, ...), and result.json repeats each input's "
-         "unit. Angles are in radians except where a key says _deg; frequencies in rad/s except where it says _hz.";
+         "result field names its unit (`_ft`, `_m`, `_slug`, `_kg`, `_rad_s`, ...), and result.json repeats each input's "
+         "unit. Angles are in radians except where a key says `_deg`; frequencies in rad/s except where it says `_hz`.";
 }
 
 nlohmann::ordered_json modes_json(const std::vector<walters::control::NamedMode>& modes) {
