@@ -319,10 +319,13 @@ void RunWriter::write_figures(std::vector<std::string>& warnings) {
         bool any = false;
         for (std::size_t k = 0; k < summary_names_.size(); ++k) {
           if (summary_units_[k] != u) continue;
+          if (std::none_of(rows.begin(), rows.end(), [&](const auto& row) { return std::isfinite(row[na + k]); }))
+            continue; // undefined in every run (e.g. the peak of an unstable open loop)
           p.body += std::string(any ? ", " : "") + "data u 1:" + std::to_string(na + k + 1) + " w lp pt 7 ps 0.4 lw 1.5 t '" +
                     gp_quote(summary_names_[k]) + "' noenhanced";
           any = true;
         }
+        if (!any) continue; // nothing defined to draw in this unit
         figs.push_back(std::move(p));
       }
     } else {
