@@ -100,7 +100,16 @@ inline Table control_robust_table() {
       {"walters::control::hinf_controller", hs, {"gamma must be finite and > 0", "got -1"}, [=] { (void)ct::hinf_controller(hp, -1.0); }},
       {"walters::control::hinf_controller", hs, {"gamma", "got 1e-300"}, [=] { (void)ct::hinf_controller(hp, 1e-300); }},
       {"walters::control::hinf_controller", hs, {"spectral radius condition fails", "rho(X_inf Y_inf) must be < gamma^2 = 4", "got"}, [=] { (void)ct::hinf_controller(hp, 2.0); }, K::control},
-      {"walters::control::hinf_controller", hs, {"D11 must be zero", "got max |D11_ij| = 0.1"}, [=] { (void)ct::hinf_controller(hp_with([](ct::GeneralizedPlant& p) { p.D11(0, 0) = 0.1; }), 5.0); }},
+      {"walters::control::hinf_controller", hs, {"gamma not above the D11 bound", "max(sigma[D1111 D1112], sigma[D1111; D1121]) = 10", "at gamma = 5"}, [=] { (void)ct::hinf_controller(hp_with([](ct::GeneralizedPlant& p) { p.D11(0, 0) = 10.0; }), 5.0); }, K::control},
+      {"walters::control::hinf_synthesis", hs, {"options.gamma_max must exceed the D11 bound 10", "got 8"}, [=] { (void)ct::hinf_synthesis(hp_with([](ct::GeneralizedPlant& p) { p.D11(0, 0) = 10.0; }), opts_with([](ct::HinfOptions& o) { o.gamma_max = 8.0; })); }, K::control},
+      {"walters::control::hinf_synthesis", hs, {"options.backoff x gamma_opt must be <= options.gamma_max", "got"}, [=] { (void)ct::hinf_synthesis(hp, opts_with([](ct::HinfOptions& o) { o.backoff = std::numeric_limits<double>::max(); })); }},
+      {"walters::control::hinf_norm", hn, {"sys.B must be 2xm with m >= 1", "got 1x1"}, [=] { (void)ct::hinf_norm(ct::StateSpace{stable_a, m1(1.0), c, m1(0.0)}); }, K::dimension},
+      {"walters::control::hinf_norm", hn, {"sys.A must be Hurwitz", "got eigenvalue 0+0i"}, [=] { (void)ct::hinf_norm(plant); }, K::control},
+      {"walters::control::generalized_plant", "Section 6.2 generalised plant", {"nmeas must be in [1, 2] and ncon in [1, 2]", "got 3, 1"}, [=] { (void)ct::generalized_plant(hp_sys, 3, 1); }, K::dimension},
+      {"walters::control::generalized_plant", "Section 6.2 generalised plant", {"nmeas", "got 1, 0"}, [=] { (void)ct::generalized_plant(hp_sys, 1, 0); }, K::dimension},
+      {"walters::control::generalized_plant", "Section 6.2 generalised plant", {"sys.B(0,2) must be finite", "got nan"}, [=] { (void)ct::generalized_plant(sys_with(hp_sys, [=](ct::StateSpace& s) { s.B(0, 2) = nan; }), 1, 1); }, K::non_finite},
+      {"walters::control::to_state_space", "Section 6.2 generalised plant", {"D21 must be 1x2", "got 1x3"}, [=] { (void)ct::to_state_space(hp_with([](ct::GeneralizedPlant& p) { p.D21 = MatrixXd::Zero(1, 3); })); }, K::dimension},
+      {"walters::control::to_state_space", "Section 6.2 generalised plant", {"C2(0,0) must be finite", "got inf"}, [=] { (void)ct::to_state_space(hp_with([=](ct::GeneralizedPlant& p) { p.C2(0, 0) = inf; })); }, K::non_finite},
       {"walters::control::hinf_controller", hs, {"D12 must have full column rank", "got 2x1 with smallest singular value 0"}, [=] { (void)ct::hinf_controller(hp_with([](ct::GeneralizedPlant& p) { p.D12.setZero(); }), 5.0); }, K::control},
       {"walters::control::hinf_controller", hs, {"D21 must have full row rank", "got"}, [=] { (void)ct::hinf_controller(hp_with([](ct::GeneralizedPlant& p) { p.D21.setZero(); }), 5.0); }, K::control},
       {"walters::control::hinf_controller", hs, {"(A, B2) must be stabilisable", "got mode lambda = 1+0i"}, [=] { (void)ct::hinf_controller(hp_with([](ct::GeneralizedPlant& p) { p.B2.setZero(); }), 5.0); }, K::control},
@@ -123,7 +132,13 @@ inline Table control_robust_table() {
     return p;
   };
   const auto put_lqg = [=](Result& out, const ct::LqgResult& l) { out(l.K), out(l.L), put_ss(out, l.controller), out(l.closed_loop_poles), out(l.X), out(l.P); };
-  const auto put_hinf = [=](Result& out, const ct::HinfResult& h) { out(h.gamma), put_ss(out, h.controller), out(h.closed_loop_poles), out(h.gamma_lower), out(h.X), out(h.Y); };
+  const auto put_hinf = [=](Result& out, const ct::HinfResult& h) {
+    out(h.gamma), put_ss(out, h.controller), out(h.closed_loop_poles), out(h.gamma_lower), out(h.X), out(h.Y);
+    out(h.gamma_bound), put_ss(out, h.closed_loop);
+  };
+  const auto put_plant = [](Result& out, const ct::GeneralizedPlant& p) {
+    out(p.A), out(p.B1), out(p.B2), out(p.C1), out(p.C2), out(p.D11), out(p.D12), out(p.D21), out(p.D22);
+  };
   // +inf is documented for an unbounded gain margin and an absent phase margin: pass it as 0.
   const auto no_inf = [](double x) { return std::isinf(x) && x > 0.0 ? 0.0 : x; };
   t.fuzz = {
@@ -141,9 +156,15 @@ inline Table control_robust_table() {
       {"walters::control::lqg_ltr", [=](Fuzz& f, Result& out) { put_lqg(out, ct::lqg_ltr(f.m(a), f.m(b), f.m(c), f.m(q), f.m(r), f.m(g), f.m(w), f.m(v), f.d(100.0))); }, 40},
       {"walters::control::loop_margins", [=](Fuzz& f, Result& out) {
          const auto m = ct::loop_margins(fuzz_ss(f, lqr_loop));
-         for (const auto& ch : m.channels) out(ch.gain_lower), out(no_inf(ch.gain_upper)), out(no_inf(ch.phase_margin_deg));
+         for (const auto& ch : m.channels) {
+           out(ch.gain_lower), out(no_inf(ch.gain_upper)), out(no_inf(ch.phase_margin_deg));
+           out(no_inf(ch.gain_upper_frequency)), out(no_inf(ch.gain_lower_frequency)), out(no_inf(ch.phase_margin_frequency));
+         }
          out(m.worst_gain_lower), out(no_inf(m.worst_gain_upper)), out(no_inf(m.worst_phase_margin_deg)); }, 30},
-      {"walters::control::hinf_norm", [=](Fuzz& f, Result& out) { out(ct::hinf_norm(f.m(stable_a), f.m(b), f.m(c), f.m(m1(0.0)))); }, 40},
+      {"walters::control::hinf_norm", [=](Fuzz& f, Result& out) {
+         out(f.b() ? ct::hinf_norm(f.m(stable_a), f.m(b), f.m(c), f.m(m1(0.0))) : ct::hinf_norm(fuzz_ss(f, sys))); }, 40},
+      {"walters::control::generalized_plant", [=](Fuzz& f, Result& out) { put_plant(out, ct::generalized_plant(fuzz_ss(f, hp_sys), f.i(1), f.i(1))); }},
+      {"walters::control::to_state_space", [=](Fuzz& f, Result& out) { put_ss(out, ct::to_state_space(fuzz_plant(f))); }},
       {"walters::control::hinf_norm_peak", [=](Fuzz& f, Result& out) { const auto n = ct::hinf_norm_peak(fuzz_ss(f, sys)); out(n.norm), out(n.omega); }, 40},
       {"walters::control::hinf_controller", [=](Fuzz& f, Result& out) { put_hinf(out, ct::hinf_controller(fuzz_plant(f), f.d(5.0))); }, 40},
       {"walters::control::hinf_synthesis", [=](Fuzz& f, Result& out) {

@@ -25,25 +25,6 @@ ctl::StateSpace second_order(double wn, double zeta) {
           (MatrixXd(1, 2) << 1, 0).finished(), m1(0.0)};
 }
 
-// Scalar plant scalar_hinf_plant(a) (tests/support): xdot = a x + w1 + u, z = [x; u],
-// y = x + w2. Closed form (DGKF for n = 1):
-// X = Y = stabilising root (a + sqrt(a^2 + s))/s of -s X^2 + 2 a X + 1 = 0, s = 1 - 1/g^2
-// (X = -1/(2a) at s = 0); attainable iff a^2 + s > 0, X >= 0 and rho(XY) = X^2 < g^2.
-double scalar_gamma_opt(double a) {
-  const auto ok = [a](double g) {
-    const double s = 1.0 - 1.0 / (g * g);
-    if (a * a + s <= 0.0) return false;
-    const double x = std::abs(s) < 1e-15 ? -1.0 / (2.0 * a) : (a + std::sqrt(a * a + s)) / s;
-    return x >= 0.0 && x < g;
-  };
-  double lo = 1e-6, hi = 1e6;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = std::sqrt(lo * hi);
-    (ok(mid) ? hi : lo) = mid;
-  }
-  return hi;
-}
-
 ctl::StateSpace as_system(const ctl::GeneralizedPlant& p) {
   ctl::StateSpace s;
   s.A = p.A;
@@ -153,8 +134,8 @@ BOOST_AUTO_TEST_CASE(synthesis_preconditions) {
   bad.C2 = m1(0.0);
   BOOST_CHECK_THROW((void)ctl::hinf_synthesis(bad), ctl::not_detectable_error);
   bad = p;
-  bad.D11(0, 0) = 0.1;
-  BOOST_CHECK_THROW((void)ctl::hinf_synthesis(bad), walters::domain_error);
+  bad.D11(0, 0) = 10.0; // gamma must exceed the part of D11 no controller reaches (here 10)
+  BOOST_CHECK_THROW((void)ctl::hinf_controller(bad, 5.0), ctl::gamma_not_attainable_error);
   BOOST_CHECK_THROW((void)ctl::hinf_controller(p, 1.0), ctl::gamma_not_attainable_error);
   BOOST_CHECK_THROW((void)ctl::hinf_controller(p, -1.0), walters::domain_error);
   ctl::HinfOptions o;
@@ -164,9 +145,9 @@ BOOST_AUTO_TEST_CASE(synthesis_preconditions) {
   o.backoff = 0.5;
   BOOST_CHECK_THROW((void)ctl::hinf_synthesis(p, o), walters::domain_error);
   try {
-    (void)ctl::hinf_synthesis(bad);
-  } catch (const walters::domain_error& e) {
-    BOOST_TEST(std::string(e.what()).find("D11") != std::string::npos);
+    (void)ctl::hinf_controller(bad, 5.0);
+  } catch (const ctl::gamma_not_attainable_error& e) {
+    BOOST_TEST(std::string(e.what()).find("D11 bound") != std::string::npos);
   }
 }
 

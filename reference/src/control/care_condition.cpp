@@ -22,6 +22,17 @@ double care_condition_estimate(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
   const Eigen::Index n = a.rows();
   const Eigen::MatrixXd s = detail::riccati_s(b, r);
   const Eigen::MatrixXd acl = a - s * k;
+  // The estimate is that of the stabilising solution: Omega is then invertible and the
+  // first-order theory applies. Another solution of the CARE (or any K) is refused.
+  {
+    const Eigen::VectorXcd ev = detail::spectrum(acl);
+    Eigen::Index at = 0;
+    const double worst = ev.real().maxCoeff(&at);
+    if (!(worst < 0.0))
+      throw convergence_error(ref, "K not stabilising",
+                              "A - B R^-1 B^T K must be Hurwitz (K the stabilising solution), got eigenvalue " +
+                                  detail::fmt(ev(at)));
+  }
   // Power iteration on Omega^-* Omega^-1 from a fixed symmetric start.
   Eigen::MatrixXd x = Eigen::MatrixXd::Identity(n, n) + Eigen::MatrixXd::Constant(n, n, 0.5 / n);
   x /= x.norm();

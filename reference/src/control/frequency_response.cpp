@@ -136,6 +136,10 @@ Eigen::VectorXd logspace_omega(double lo, double hi, int count) {
     throw walters::domain_error(frequency_response_ref, "highest frequency must exceed the lowest, got " +
                                          format_value(hi) + " <= " + format_value(lo));
   check::at_least(frequency_response_ref, "number of frequencies", count, 2);
+  if (count > max_logspace_count)
+    throw walters::domain_error(frequency_response_ref, "number of frequencies must be <= " +
+                                                            std::to_string(max_logspace_count) + " (8 MB), got " +
+                                                            std::to_string(count));
   Eigen::VectorXd w(count);
   const double a = std::log10(lo), b = std::log10(hi);
   for (int k = 0; k < count; ++k) w(k) = std::pow(10.0, a + (b - a) * k / (count - 1));

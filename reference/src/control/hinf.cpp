@@ -5,6 +5,7 @@
 #include "walters/control/synthesis_errors.hpp"
 #include "walters/error.hpp"
 #include "walters/linalg/lapack.hpp"
+#include "balance.hpp"
 #include "validate.hpp"
 
 #include <algorithm>
@@ -43,6 +44,8 @@ void require_stable(const char* ref, const std::string& name, const MatrixXd& a)
 }
 
 // `in` prefixes the matrix names as the caller knows them ("" or "sys.").
+HinfNorm norm_on_balanced(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const MatrixXd& d);
+
 HinfNorm norm_impl(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const MatrixXd& d, const std::string& in) {
   constexpr const char* ref = "Section 6.2 H-infinity norm";
   detail::require_nonempty_square(ref, in + "A", a);
@@ -57,6 +60,14 @@ HinfNorm norm_impl(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, cons
   detail::require_finite(ref, in + "C", c);
   detail::require_finite(ref, in + "D", d);
   require_stable(ref, in + "A", a);
+  // On balanced state coordinates: the imaginary-axis test below compares with ||H||_F.
+  const Eigen::VectorXd sc = detail::state_balance(a, b, c);
+  return norm_on_balanced(detail::balance_similarity(a, sc), sc.cwiseInverse().asDiagonal() * b, c * sc.asDiagonal(), d);
+}
+
+HinfNorm norm_on_balanced(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const MatrixXd& d) {
+  constexpr const char* ref = "Section 6.2 H-infinity norm";
+  const Eigen::Index n = a.rows();
   const Eigen::Index m = b.cols(), p = c.rows();
   // Initial lower bound: D, G(0) and G at the pole of the largest |Im/Re|/|lambda|.
   const VectorXcd ev = detail::spectrum(a);
@@ -156,17 +167,21 @@ MatrixXd riccati(const MatrixXd& a, const MatrixXd& s, const MatrixXd& q, const 
   return x;
 }
 
-MatrixXd inv_sqrt(const MatrixXd& m) {
-  // m is symmetric positive definite (checked by the caller), so its SVD is U S U^T.
-  const linalg::ThinSvd sv = linalg::thin_svd(detail::symmetric_part(m));
-  return sv.U * sv.s.cwiseSqrt().cwiseInverse().asDiagonal() * sv.U.transpose();
-}
-
-struct Prepared {
-  MatrixXd a, b1, b2, c1, c2, d12, d21; // scaled: D12^T D12 = I, D21 D21^T = I
-  MatrixXd s1, s2;                      // u = s1 u_scaled, y_scaled = s2 y
-  MatrixXd d22;                         // original D22
+// Full orthogonal completion: [null-space part, range part] of a full-column-rank m.
+struct Normaliser {
+  MatrixXd theta; // orthogonal, theta^T m = [0; r]
+  MatrixXd r_inv; // r^{-1} (square)
 };
+Normaliser column_normaliser(const MatrixXd& m) {
+  const Eigen::Index k = m.cols(), p = m.rows();
+  const Eigen::JacobiSVD<MatrixXd> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Normaliser out;
+  out.theta.resize(p, p);
+  out.theta << svd.matrixU().rightCols(p - k), svd.matrixU().leftCols(k);
+  // r = S V^T, r^{-1} = V S^{-1}.
+  out.r_inv = svd.matrixV() * svd.singularValues().cwiseInverse().asDiagonal();
+  return out;
+}
 
 void require_full_rank(const MatrixXd& m, bool columns, const char* name) {
   const Eigen::VectorXd sv = linalg::singular_values(m);
@@ -182,8 +197,21 @@ void require_full_rank(const MatrixXd& m, bool columns, const char* name) {
                                    detail::fmt(hi) + ")");
 }
 
-Prepared prepare(const GeneralizedPlant& p) {
-  const char* ref = synth_ref;
+// The plant with D12 = [0; I], D21 = [0 I], D22 = 0: z~ = Tz^T z, w = Tw w~, u = tu u~,
+// y~ = ty y.
+struct Prepared {
+  MatrixXd a, b1, b2, c1, c2, d11;
+  MatrixXd tu, ty;
+  MatrixXd d22;          // original D22 (the loop shift)
+  Eigen::VectorXd d;     // state balancing x = diag(d) x~
+  StateSpace system;     // the original plant as one system
+  Eigen::Index m1 = 0, m2 = 0, p1 = 0, p2 = 0;
+  double d11_bound = 0.0; // max(sigma[D1111 D1112], sigma[D1111; D1121])
+};
+
+double sigma_max(const MatrixXd& m) { return m.size() ? linalg::singular_values(m)(0) : 0.0; }
+
+void check_plant(const char* ref, const GeneralizedPlant& p) {
   detail::require_nonempty_square(ref, "A", p.A);
   const Eigen::Index n = p.A.rows();
   const Eigen::Index m1 = p.B1.cols(), m2 = p.B2.cols(), p1 = p.C1.rows(), p2 = p.C2.rows();
@@ -203,53 +231,123 @@ Prepared prepare(const GeneralizedPlant& p) {
                                                          {"C1", &p.C1},   {"C2", &p.C2},   {"D11", &p.D11},
                                                          {"D12", &p.D12}, {"D21", &p.D21}, {"D22", &p.D22}};
   for (const auto& [name, m] : all) detail::require_finite(ref, name, *m);
-  if (p.D11.cwiseAbs().maxCoeff() != 0.0)
-    throw walters::domain_error(ref, "D11 must be zero (a direct w-to-z term is not supported), got max |D11_ij| = " +
-                                         walters::format_value(p.D11.cwiseAbs().maxCoeff()));
+}
+
+StateSpace as_system(const GeneralizedPlant& p) {
+  const Eigen::Index n = p.A.rows();
+  StateSpace s;
+  s.A = p.A;
+  s.B.resize(n, p.B1.cols() + p.B2.cols());
+  s.B << p.B1, p.B2;
+  s.C.resize(p.C1.rows() + p.C2.rows(), n);
+  s.C << p.C1, p.C2;
+  s.D.resize(s.C.rows(), s.B.cols());
+  s.D << p.D11, p.D12, p.D21, p.D22;
+  return s;
+}
+
+Prepared prepare(const GeneralizedPlant& p) {
+  const char* ref = synth_ref;
+  check_plant(ref, p);
   require_full_rank(p.D12, true, "D12");
   require_full_rank(p.D21, false, "D21");
-  const PbhResult st = pbh_controllability(p.A, p.B2, true);
+  // Balanced state coordinates x = D x~ for every decision and solve (the answers transform
+  // back exactly; the PBH thresholds and Hamiltonian tolerances are then unit-independent).
+  Prepared q;
+  {
+    MatrixXd bb(p.A.rows(), p.B1.cols() + p.B2.cols()), cc(p.C1.rows() + p.C2.rows(), p.A.rows());
+    bb << p.B1, p.B2;
+    cc << p.C1, p.C2;
+    q.d = detail::state_balance(p.A, bb, cc);
+  }
+  const MatrixXd ab = detail::balance_similarity(p.A, q.d);
+  const MatrixXd b1b = q.d.cwiseInverse().asDiagonal() * p.B1, b2b = q.d.cwiseInverse().asDiagonal() * p.B2;
+  const MatrixXd c1b = p.C1 * q.d.asDiagonal(), c2b = p.C2 * q.d.asDiagonal();
+  const PbhResult st = pbh_controllability(ab, b2b, true);
   if (!st.passed)
     throw not_stabilisable_error(ref, "(A, B2) not stabilisable",
                                  "(A, B2) must be stabilisable, got mode lambda = " + detail::fmt(st.failing.front().eigenvalue) +
                                      " uncontrollable (sigma_min = " + detail::fmt(st.failing.front().sigma_min) +
-                                     ") and not asymptotically stable");
-  const PbhResult de = pbh_observability(p.A, p.C2, true);
+                                     " in balanced coordinates) and not asymptotically stable");
+  const PbhResult de = pbh_observability(ab, c2b, true);
   if (!de.passed)
     throw not_detectable_error(ref, "(A, C2) not detectable",
                                "(A, C2) must be detectable, got mode lambda = " + detail::fmt(de.failing.front().eigenvalue) +
                                    " unobservable (sigma_min = " + detail::fmt(de.failing.front().sigma_min) +
-                                   ") and not asymptotically stable");
-  Prepared q;
-  q.s1 = inv_sqrt(p.D12.transpose() * p.D12);
-  q.s2 = inv_sqrt(p.D21 * p.D21.transpose());
-  q.a = p.A;
-  q.b1 = p.B1;
-  q.c1 = p.C1;
-  q.b2 = p.B2 * q.s1;
-  q.d12 = p.D12 * q.s1;
-  q.c2 = q.s2 * p.C2;
-  q.d21 = q.s2 * p.D21;
+                                   " in balanced coordinates) and not asymptotically stable");
+  const Normaliser nz = column_normaliser(p.D12);
+  const Normaliser nw = column_normaliser(p.D21.transpose()); // D21^T = Tw [0; R21^T]
+  q.tu = nz.r_inv;
+  q.ty = nw.r_inv.transpose();
+  q.a = ab;
+  q.b1 = b1b * nw.theta;
+  q.b2 = b2b * q.tu;
+  q.c1 = nz.theta.transpose() * c1b;
+  q.c2 = q.ty * c2b;
+  q.d11 = nz.theta.transpose() * p.D11 * nw.theta;
   q.d22 = p.D22;
+  q.system = as_system(p);
+  const Eigen::Index r1 = q.p1 - q.m2, c1 = q.m1 - q.p2;
+  q.d11_bound = std::max(sigma_max(q.d11.topRows(r1)), sigma_max(q.d11.leftCols(c1)));
   return q;
 }
 
-HinfResult controller_at(const GeneralizedPlant& plant, const Prepared& q, double gamma) {
-  const Eigen::Index n = q.a.rows();
-  const double g2 = 1.0 / (gamma * gamma);
-  const MatrixXd i1 = MatrixXd::Identity(q.c1.rows(), q.c1.rows());
-  const MatrixXd iw = MatrixXd::Identity(q.b1.cols(), q.b1.cols());
-  // X_inf: (A - B2 D12^T C1)^T X + X (.) - X (B2 B2^T - g2 B1 B1^T) X + C1^T (I - D12 D12^T) C1 = 0.
-  const MatrixXd ax = q.a - q.b2 * q.d12.transpose() * q.c1;
-  const MatrixXd x = riccati(ax, q.b2 * q.b2.transpose() - g2 * q.b1 * q.b1.transpose(),
-                             q.c1.transpose() * (i1 - q.d12 * q.d12.transpose()) * q.c1, "X_inf", gamma);
-  // Y_inf: the dual, with (A - B1 D21^T C2)^T.
-  const MatrixXd ay = q.a - q.b1 * q.d21.transpose() * q.c2;
-  const MatrixXd y = riccati(ay.transpose(), q.c2.transpose() * q.c2 - g2 * q.c1.transpose() * q.c1,
-                             q.b1 * (iw - q.d21.transpose() * q.d21) * q.b1.transpose(), "Y_inf", gamma);
+// (g^2 I - m m^T)^{-1} for sigma(m) < g (SPD), 0x0 for an empty m.
+MatrixXd inv_gap(const MatrixXd& m, double g) {
+  const Eigen::Index k = m.rows();
+  if (k == 0) return MatrixXd(0, 0);
+  MatrixXd e = g * g * MatrixXd::Identity(k, k) - m * m.transpose();
+  return e.llt().solve(MatrixXd::Identity(k, k));
+}
+
+// Lower Cholesky factor of an SPD matrix (a condition fails when it is not SPD).
+MatrixXd chol_lower(const MatrixXd& m, const char* what, const std::string& at) {
+  if (m.size() == 0) return m;
+  const Eigen::LLT<MatrixXd> llt(detail::symmetric_part(m));
+  if (llt.info() != Eigen::Success)
+    throw gamma_not_attainable_error(synth_ref, std::string(what) + " not positive definite",
+                                     std::string(what) + " must be positive definite (gamma above the D11 bound)" + at);
+  return llt.matrixL();
+}
+
+// Central controller of the normalised plant (D22 = 0) at gamma, then back to the original
+// u, y and D22; closed loop verified stable.
+HinfResult controller_at(const Prepared& q, double gamma) {
+  const Eigen::Index n = q.a.rows(), m1 = q.m1, m2 = q.m2, p1 = q.p1, p2 = q.p2;
+  const Eigen::Index m = m1 + m2, p = p1 + p2, r1 = p1 - m2, c1 = m1 - p2;
+  const double g2 = gamma * gamma, ig2 = 1.0 / g2;
   const std::string at = " at gamma = " + detail::fmt(gamma);
-  const auto lam_min = [](const MatrixXd& m) {
-    return linalg::symmetric_eigenvalues(detail::symmetric_part(m)).minCoeff();
+  if (!(gamma > q.d11_bound * (1.0 + 1e-12)))
+    throw gamma_not_attainable_error(synth_ref, "gamma not above the D11 bound",
+                                     "gamma must exceed max(sigma[D1111 D1112], sigma[D1111; D1121]) = " +
+                                         detail::fmt(q.d11_bound) + " (the part of D11 no controller reaches)" + at);
+  MatrixXd b(n, m), c(p, n);
+  b << q.b1, q.b2;
+  c << q.c1, q.c2;
+  MatrixXd d1d(p1, m), dd1(p, m1); // [D11 D12], [D11; D21]
+  d1d << q.d11, MatrixXd::Zero(r1, m2), MatrixXd::Identity(m2, m2);
+  dd1 << q.d11, MatrixXd::Zero(p2, c1), MatrixXd::Identity(p2, p2);
+  MatrixXd r = d1d.transpose() * d1d, rt = dd1 * dd1.transpose();
+  r.topLeftCorner(m1, m1).diagonal().array() -= g2;
+  rt.topLeftCorner(p1, p1).diagonal().array() -= g2;
+  const Eigen::FullPivLU<MatrixXd> rl(r), rtl(rt);
+  if (!rl.isInvertible() || !rtl.isInvertible())
+    throw gamma_not_attainable_error(synth_ref, "gamma not above the D11 bound",
+                                     "R and R~ must be invertible" + at);
+  // X_inf: Hamiltonian [A 0; -C1^T C1 -A^T] - [B; -C1^T D1.] R^{-1} [D1.^T C1  B^T].
+  const MatrixXd rinv_d1c = rl.solve(d1d.transpose() * q.c1), rinv_bt = rl.solve(b.transpose());
+  const MatrixXd ax = q.a - b * rinv_d1c;
+  const MatrixXd sx = detail::symmetric_part(b * rinv_bt);
+  const MatrixXd qx = detail::symmetric_part(q.c1.transpose() * q.c1 - q.c1.transpose() * d1d * rinv_d1c);
+  const MatrixXd x = riccati(ax, sx, qx, "X_inf", gamma);
+  // Y_inf: the dual, [A^T 0; -B1 B1^T -A] - [C^T; -B1 D.1^T] R~^{-1} [D.1 B1^T  C].
+  const MatrixXd rtinv_db = rtl.solve(dd1 * q.b1.transpose()), rtinv_c = rtl.solve(c);
+  const MatrixXd ayt = q.a.transpose() - c.transpose() * rtinv_db;
+  const MatrixXd sy = detail::symmetric_part(c.transpose() * rtinv_c);
+  const MatrixXd qy = detail::symmetric_part(q.b1 * q.b1.transpose() - q.b1 * dd1.transpose() * rtinv_db);
+  const MatrixXd y = riccati(ayt, sy, qy, "Y_inf", gamma);
+  const auto lam_min = [](const MatrixXd& mm) {
+    return linalg::symmetric_eigenvalues(detail::symmetric_part(mm)).minCoeff();
   };
   const double xm = lam_min(x), ym = lam_min(y);
   if (xm < -1e-9 * std::max(1.0, x.norm()))
@@ -260,41 +358,74 @@ HinfResult controller_at(const GeneralizedPlant& plant, const Prepared& q, doubl
                                      "lambda_min(Y_inf) must be >= -1e-9 max(1, ||Y_inf||_F), got " + detail::fmt(ym) + at);
   const VectorXcd xy = detail::spectrum(x * y);
   const double rho = xy.cwiseAbs().maxCoeff();
-  if (!(rho < gamma * gamma * (1.0 - 1e-9)))
+  if (!(rho < g2 * (1.0 - 1e-9)))
     throw gamma_not_attainable_error(synth_ref, "spectral radius condition fails",
-                                     "rho(X_inf Y_inf) must be < gamma^2 = " + detail::fmt(gamma * gamma) + ", got " +
-                                         detail::fmt(rho) + at);
-  // Central controller (scaled coordinates).
-  const MatrixXd f = -(q.b2.transpose() * x + q.d12.transpose() * q.c1);
-  const MatrixXd l = -(y * q.c2.transpose() + q.b1 * q.d21.transpose());
-  const MatrixXd z = (MatrixXd::Identity(n, n) - g2 * y * x).partialPivLu().inverse();
-  const MatrixXd ak = q.a + g2 * q.b1 * q.b1.transpose() * x + q.b2 * f + z * l * (q.c2 + g2 * q.d21 * q.b1.transpose() * x);
+                                     "rho(X_inf Y_inf) must be < gamma^2 = " + detail::fmt(g2) + ", got " + detail::fmt(rho) + at);
+  // Central controller, Zhou-Doyle-Glover Theorem 17.1 (Q = 0).
+  const MatrixXd f = -rl.solve(d1d.transpose() * q.c1 + b.transpose() * x);                      // m x n
+  const MatrixXd l = -rtl.solve(dd1 * q.b1.transpose() + c * y).transpose();                     // n x p
+  const MatrixXd f12 = f.middleRows(c1, p2), f2 = f.bottomRows(m2);
+  const MatrixXd l12 = l.middleCols(r1, m2), l2 = l.rightCols(p2);
+  const MatrixXd zi = MatrixXd::Identity(n, n) - ig2 * y * x;
+  const Eigen::PartialPivLU<MatrixXd> zl(zi);
+  const MatrixXd d1111 = q.d11.topLeftCorner(r1, c1), d1112 = q.d11.topRightCorner(r1, p2);
+  const MatrixXd d1121 = q.d11.bottomLeftCorner(m2, c1), d1122 = q.d11.bottomRightCorner(m2, p2);
+  const MatrixXd gap_rows = inv_gap(d1111, gamma);             // (g^2 I - D1111 D1111^T)^{-1}
+  const MatrixXd gap_cols = inv_gap(d1111.transpose(), gamma); // (g^2 I - D1111^T D1111)^{-1}
+  const MatrixXd dh11 = (r1 && c1 ? MatrixXd(-d1121 * d1111.transpose() * gap_rows * d1112) : MatrixXd::Zero(m2, p2)) - d1122;
+  MatrixXd e12 = MatrixXd::Identity(m2, m2), e21 = MatrixXd::Identity(p2, p2);
+  if (c1) e12 -= d1121 * gap_cols * d1121.transpose();
+  if (r1) e21 -= d1112.transpose() * gap_rows * d1112;
+  const MatrixXd dh12 = chol_lower(e12, "I - D1121 (g^2 I - D1111^T D1111)^-1 D1121^T", at);
+  const MatrixXd dh21 = chol_lower(e21, "I - D1112^T (g^2 I - D1111 D1111^T)^-1 D1112", at).transpose();
+  const MatrixXd bh2 = zl.solve((q.b2 + l12) * dh12);
+  const MatrixXd ch2 = -dh21 * (q.c2 + f12);
+  const MatrixXd dh12_inv_dh11 = dh12.triangularView<Eigen::Lower>().solve(dh11);
+  const MatrixXd dh21_inv_ch2 = dh21.triangularView<Eigen::Upper>().solve(ch2);
+  const MatrixXd bh1 = -zl.solve(l2) + bh2 * dh12_inv_dh11;
+  const MatrixXd ch1 = f2 + dh11 * dh21_inv_ch2;
+  const MatrixXd ah = q.a + b * f + bh1 * dh21_inv_ch2;
+  // Back to the original u and y, K0 = tu K~ ty, and to the plant's state coordinates.
+  const Eigen::VectorXd& dd = q.d;
+  const MatrixXd a0 = dd.asDiagonal() * ah * dd.cwiseInverse().asDiagonal(), b0 = dd.asDiagonal() * bh1 * q.ty;
+  const MatrixXd c0 = q.tu * ch1 * dd.cwiseInverse().asDiagonal(), d0 = q.tu * dh11 * q.ty;
+  // Loop shift for D22: u = K0 (y - D22 u).
   HinfResult out;
-  out.gamma = gamma;
-  out.X = x;
-  out.Y = y;
-  // Back to the original u and y; then the loop shift for D22.
-  const MatrixXd bk = -z * l * q.s2;
-  const MatrixXd ck = q.s1 * f;
-  out.controller.A = ak - bk * q.d22 * ck;
-  out.controller.B = bk;
-  out.controller.C = ck;
-  out.controller.D = MatrixXd::Zero(ck.rows(), bk.cols());
-  StateSpace p;
-  p.A = plant.A;
-  p.B.resize(n, plant.B1.cols() + plant.B2.cols());
-  p.B << plant.B1, plant.B2;
-  p.C.resize(plant.C1.rows() + plant.C2.rows(), n);
-  p.C << plant.C1, plant.C2;
-  p.D.resize(p.C.rows(), p.B.cols());
-  p.D << plant.D11, plant.D12, plant.D21, plant.D22;
-  const StateSpace cl = close_loop(p, out.controller, plant.B1.cols(), plant.C1.rows());
-  out.closed_loop_poles = detail::spectrum(cl.A);
+  const Eigen::Index mu = d0.rows();
+  const Eigen::FullPivLU<MatrixXd> wl(MatrixXd::Identity(mu, mu) + d0 * q.d22);
+  if (!wl.isInvertible() || wl.rcond() < 1e-12)
+    throw convergence_error(synth_ref, "ill-posed loop",
+                            "I + D_K0 D22 must be invertible (rcond >= 1e-12), got rcond " + detail::fmt(wl.rcond()) + at);
+  const MatrixXd mc0 = wl.solve(c0), md0 = wl.solve(d0);
+  out.controller.A = a0 - b0 * q.d22 * mc0;
+  out.controller.B = b0 * (MatrixXd::Identity(q.d22.rows(), q.d22.rows()) - q.d22 * md0);
+  out.controller.C = mc0;
+  out.controller.D = md0;
+  out.gamma_bound = gamma;
+  out.X = dd.cwiseInverse().asDiagonal() * x * dd.cwiseInverse().asDiagonal();
+  out.Y = dd.asDiagonal() * y * dd.asDiagonal();
+  out.closed_loop = close_loop(q.system, out.controller, m1, p1);
+  out.closed_loop_poles = detail::spectrum(out.closed_loop.A);
   const double re = out.closed_loop_poles.real().maxCoeff();
   if (!(re < 0.0))
     throw gamma_not_attainable_error(synth_ref, "central controller does not stabilise",
                                      "the closed-loop poles must have real part < 0, got largest real part " + detail::fmt(re) + at);
+  // The reported gamma is the closed loop's own norm; hinf_norm() is a lower bound within
+  // 2e-10 relative, so the bound must hold with that margin.
+  out.gamma = norm_impl(out.closed_loop.A, out.closed_loop.B, out.closed_loop.C, out.closed_loop.D, "closed_loop.").norm;
+  if (!(out.gamma * (1.0 + 4e-10) <= gamma))
+    throw gamma_not_attainable_error(synth_ref, "closed-loop norm exceeds gamma (numerically)",
+                                     "the closed loop's H-infinity norm must be <= gamma / (1 + 4e-10), got " +
+                                         detail::fmt(out.gamma) + at);
   return out;
+}
+
+void require_gamma(const char* name, double gamma) {
+  check::positive(synth_ref, name, gamma);
+  if (!std::isfinite(1.0 / (gamma * gamma)))
+    throw walters::domain_error(synth_ref, std::string(name) +
+                                               " must be large enough that 1/gamma^2 is finite (about 1e-154), got " +
+                                               walters::format_value(gamma));
 }
 } // namespace
 
@@ -302,65 +433,119 @@ double hinf_norm(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const 
   return norm_impl(a, b, c, d, "").norm;
 }
 
+double hinf_norm(const StateSpace& sys) { return norm_impl(sys.A, sys.B, sys.C, sys.D, "sys.").norm; }
+
 HinfNorm hinf_norm_peak(const StateSpace& sys) { return norm_impl(sys.A, sys.B, sys.C, sys.D, "sys."); }
 
+GeneralizedPlant generalized_plant(const StateSpace& sys, Eigen::Index nmeas, Eigen::Index ncon) {
+  constexpr const char* ref = "Section 6.2 generalised plant";
+  check_state_space(ref, "sys", sys);
+  const Eigen::Index n = sys.A.rows(), m = sys.B.cols(), p = sys.C.rows();
+  if (nmeas < 1 || nmeas >= p || ncon < 1 || ncon >= m)
+    throw dimension_error(ref, "mismatched shapes",
+                          "nmeas must be in [1, " + std::to_string(p - 1) + "] and ncon in [1, " + std::to_string(m - 1) +
+                              "] (at least one w and one z remain), got " + std::to_string(nmeas) + ", " +
+                              std::to_string(ncon) + " for sys.D " + detail::shape(sys.D));
+  const Eigen::Index m1 = m - ncon, p1 = p - nmeas;
+  GeneralizedPlant g;
+  g.A = sys.A;
+  g.B1 = sys.B.leftCols(m1);
+  g.B2 = sys.B.rightCols(ncon);
+  g.C1 = sys.C.topRows(p1);
+  g.C2 = sys.C.bottomRows(nmeas);
+  g.D11 = sys.D.topLeftCorner(p1, m1);
+  g.D12 = sys.D.topRightCorner(p1, ncon);
+  g.D21 = sys.D.bottomLeftCorner(nmeas, m1);
+  g.D22 = sys.D.bottomRightCorner(nmeas, ncon);
+  (void)n;
+  return g;
+}
+
+StateSpace to_state_space(const GeneralizedPlant& plant) {
+  check_plant("Section 6.2 generalised plant", plant);
+  return as_system(plant);
+}
+
 HinfResult hinf_controller(const GeneralizedPlant& plant, double gamma) {
-  check::positive(synth_ref, "gamma", gamma);
-  if (!std::isfinite(1.0 / (gamma * gamma)))
-    throw walters::domain_error(synth_ref, "gamma must be large enough that 1/gamma^2 is finite (about 1e-154), got " +
-                                               walters::format_value(gamma));
+  require_gamma("gamma", gamma);
   const Prepared q = prepare(plant);
-  return controller_at(plant, q, gamma);
+  return controller_at(q, gamma);
 }
 
 HinfResult hinf_synthesis(const GeneralizedPlant& plant, const HinfOptions& options) {
   check::in_open(synth_ref, "options.relative_tolerance", options.relative_tolerance, 0.0, 1.0);
-  check::positive(synth_ref, "options.gamma_max", options.gamma_max);
+  require_gamma("options.gamma_max", options.gamma_max);
   if (!(options.backoff >= 1.0) || !std::isfinite(options.backoff))
     throw walters::domain_error(synth_ref, "options.backoff must be finite and >= 1, got " + walters::format_value(options.backoff));
   check::at_least(synth_ref, "options.max_iterations", options.max_iterations, 1);
   const Prepared q = prepare(plant);
+  HinfResult best;
+  bool have = false;
+  // A gamma counts as attainable when the central controller exists and is verified.
   const auto attainable = [&](double g) {
     try {
-      (void)controller_at(plant, q, g);
+      HinfResult r = controller_at(q, g);
+      if (!have || r.gamma < best.gamma) best = std::move(r), have = true;
       return true;
     } catch (const gamma_not_attainable_error&) {
       return false;
+    } catch (const convergence_error&) {
+      return false;
     }
   };
-  double hi = 1.0, lo = 0.0;
-  int iterations = 0;
-  if (attainable(hi)) {
-    while (iterations < options.max_iterations) {
+  const double gmax = options.gamma_max;
+  double lo = q.d11_bound;
+  if (!(lo < gmax))
+    throw gamma_not_attainable_error(synth_ref, "no gamma attainable",
+                                     "options.gamma_max must exceed the D11 bound " + detail::fmt(lo) + ", got " +
+                                         detail::fmt(gmax));
+  double g = std::min(gmax, std::max(1.0, 2.0 * lo));
+  const double start = g;
+  int iterations = 1;
+  if (attainable(g)) {
+    // Downwards: halve below the best closed-loop norm until a gamma fails.
+    while (iterations < options.max_iterations && best.gamma > 0.0) {
+      const double next = 0.5 * best.gamma;
+      if (next <= lo || next < 1e-12 * start) break;
       ++iterations;
-      const double g = hi / 2.0;
-      if (g < 1e-12) break;
-      if (attainable(g)) hi = g;
-      else {
-        lo = g;
+      if (!attainable(next)) {
+        lo = next;
         break;
       }
     }
   } else {
-    lo = hi;
+    lo = g;
     while (true) {
       ++iterations;
-      hi *= 2.0;
-      if (hi > options.gamma_max)
+      if (g >= gmax || iterations > options.max_iterations)
         throw gamma_not_attainable_error(synth_ref, "no gamma attainable",
-                                         "options.gamma_max must be at least the optimal gamma, got " +
-                                             detail::fmt(options.gamma_max) + " (every gamma up to it fails the DGKF conditions)");
-      if (attainable(hi)) break;
-      lo = hi;
+                                         "options.gamma_max must be at least the optimal gamma, got " + detail::fmt(gmax) +
+                                             " (every gamma tried up to it fails the conditions; " +
+                                             std::to_string(iterations - 1) + " tried)");
+      g = std::min(2.0 * g, gmax);
+      if (attainable(g)) break;
+      lo = g;
     }
   }
-  while (hi - lo > options.relative_tolerance * hi && iterations < options.max_iterations) {
+  // Bisection between the largest failing gamma and the best verified closed-loop norm.
+  while (best.gamma > 0.0 && best.gamma - lo > options.relative_tolerance * best.gamma &&
+         iterations < options.max_iterations) {
     ++iterations;
+    const double hi = best.gamma;
     const double mid = lo > 0.0 ? std::sqrt(lo * hi) : 0.5 * hi;
-    (attainable(mid) ? hi : lo) = mid;
+    if (mid < 1e-12 * start) break;
+    if (!attainable(mid)) lo = mid;
   }
-  HinfResult out = controller_at(plant, q, hi * options.backoff);
-  out.gamma_lower = lo;
+  HinfResult out = best;
+  if (options.backoff > 1.0 && best.gamma > 0.0) {
+    const double gb = options.backoff * best.gamma;
+    if (!(gb <= gmax))
+      throw walters::domain_error(synth_ref, "options.backoff x gamma_opt must be <= options.gamma_max = " +
+                                                 walters::format_value(gmax) + ", got " + walters::format_value(options.backoff) +
+                                                 " x " + walters::format_value(best.gamma) + " = " + walters::format_value(gb));
+    out = controller_at(q, gb);
+  }
+  out.gamma_lower = std::min(lo, best.gamma);
   out.iterations = iterations;
   return out;
 }

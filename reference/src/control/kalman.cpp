@@ -3,6 +3,7 @@
 #include "walters/control/care.hpp"
 #include "walters/control/stabilisability.hpp"
 #include "walters/control/synthesis_errors.hpp"
+#include "balance.hpp"
 #include "validate.hpp"
 
 
@@ -55,12 +56,15 @@ KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Ei
   detail::require_finite(ref, "V", v);
   require_psd(ref, "V", v, true);
   require_psd(ref, "W", w, false);
-  const PbhResult det = pbh_observability(a, c, true);
+  // On balanced state coordinates (x = D x~): the PBH thresholds then do not depend on the
+  // units of the states.
+  const Eigen::VectorXd d = detail::state_balance(a, g, c);
+  const PbhResult det = pbh_observability(detail::balance_similarity(a, d), c * d.asDiagonal(), true);
   if (!det.passed)
     throw not_detectable_error(ref, "(A, C) not detectable",
                                "(A, C) must be detectable, got mode lambda = " + detail::fmt(det.failing.front().eigenvalue) +
                                    " unobservable (sigma_min = " + detail::fmt(det.failing.front().sigma_min) +
-                                   " <= " + detail::fmt(det.threshold) + ") and not asymptotically stable");
+                                   " <= " + detail::fmt(det.threshold) + " in balanced coordinates) and not asymptotically stable");
   const Eigen::MatrixXd gwg = detail::symmetric_part(g * detail::symmetric_part(w) * g.transpose());
   // Named here: overflowing G W G^T would otherwise surface as the dual CARE's "Q".
   detail::require_finite_result(ref, "the process-noise covariance G W G^T", gwg);

@@ -20,6 +20,15 @@ bool stable(const MatrixXcd& m) {
   return linalg::complex_eigenvalues(m).real().maxCoeff() < 0.0;
 }
 
+// |Im lambda| of the eigenvalue of largest real part: at a stability boundary, the frequency
+// (rad/s) at which the loop crosses the imaginary axis.
+double axis_frequency(const MatrixXcd& m) {
+  const Eigen::VectorXcd ev = linalg::complex_eigenvalues(m);
+  Eigen::Index at = 0;
+  (void)ev.real().maxCoeff(&at);
+  return std::abs(ev(at).imag());
+}
+
 // Smallest parameter t in (t_ok, t_bad] at which `unstable(t)` holds, by bisection, given that
 // t_ok is stable and t_bad is not.
 template <class F> double boundary(F&& is_stable, double t_ok, double t_bad) {
@@ -54,18 +63,24 @@ LoopMargins loop_margins(const StateSpace& loop) {
     const MatrixXd bc = loop.B.col(i) * loop.C.row(i);
     const MatrixXd base = closed + bc;
     const auto at_gain = [&](double k) { return stable((base - k * bc).cast<std::complex<double>>()); };
-    const auto at_phase = [&](double deg) {
+    const auto gain_matrix = [&](double k) { return MatrixXcd((base - k * bc).cast<std::complex<double>>()); };
+    const auto phase_matrix = [&](double deg) {
       const std::complex<double> e = std::polar(1.0, -deg * std::numbers::pi / 180.0);
-      return stable(base.cast<std::complex<double>>() - e * bc.cast<std::complex<double>>());
+      return MatrixXcd(base.cast<std::complex<double>>() - e * bc.cast<std::complex<double>>());
     };
+    const auto at_phase = [&](double deg) { return stable(phase_matrix(deg)); };
     LoopChannelMargins ch;
     // Upper gain: scan log10 k in (0, 6].
     ch.gain_upper = inf;
+    ch.gain_upper_frequency = inf;
+    ch.gain_lower_frequency = inf;
+    ch.phase_margin_frequency = inf;
     double prev = 1.0;
     for (int j = 1; j <= 120; ++j) {
       const double k = std::pow(10.0, 6.0 * j / 120.0);
       if (!at_gain(k)) {
         ch.gain_upper = boundary(at_gain, prev, k);
+        ch.gain_upper_frequency = axis_frequency(gain_matrix(ch.gain_upper));
         break;
       }
       prev = k;
@@ -82,7 +97,8 @@ LoopMargins loop_margins(const StateSpace& loop) {
       }
       prev = k;
     }
-    if (!found && !at_gain(0.0)) ch.gain_lower = boundary(at_gain, prev, 0.0);
+    if (!found && !at_gain(0.0)) ch.gain_lower = boundary(at_gain, prev, 0.0), found = true;
+    if (found && base.size() > 0) ch.gain_lower_frequency = axis_frequency(gain_matrix(ch.gain_lower));
     // Phase: scan 0.5 deg steps to 180 deg.
     ch.phase_margin_deg = inf;
     double pprev = 0.0;
@@ -90,6 +106,7 @@ LoopMargins loop_margins(const StateSpace& loop) {
       const double deg = 0.5 * j;
       if (!at_phase(deg)) {
         ch.phase_margin_deg = boundary(at_phase, pprev, deg);
+        ch.phase_margin_frequency = axis_frequency(phase_matrix(ch.phase_margin_deg));
         break;
       }
       pprev = deg;

@@ -3,6 +3,7 @@
 #include "walters/control/lyapunov.hpp"
 #include "walters/control/synthesis_errors.hpp"
 #include "walters/error.hpp"
+#include "balance.hpp"
 #include "validate.hpp"
 
 
@@ -39,6 +40,8 @@ void check_state_space(const char* reference, const char* name, const StateSpace
     throw walters::domain_error(self, "reference must be a non-null string, got nullptr");
   if (name == nullptr)
     throw walters::domain_error(self, "name must be a non-null string, got nullptr");
+  if (*reference == '\0') throw walters::domain_error(self, "reference must be a non-empty string, got \"\"");
+  if (*name == '\0') throw walters::domain_error(self, "name must be a non-empty string, got \"\"");
   check_system(reference, name, sys, false);
 }
 
@@ -133,10 +136,15 @@ double h2_norm(const StateSpace& sys) {
                                     detail::fmt(worst));
   // ||G||_2 = ||B||_F ||C||_F ||C^ (sI - A)^-1 B^||_2 with B^, C^ of unit norm: B B^T and
   // C P C^T would overflow for entries near 1e154 although the norm itself may be finite.
-  const double bn = sys.B.stableNorm(), cn = sys.C.stableNorm();
+  // On balanced state coordinates (the norm is invariant; the Lyapunov solve's singularity
+  // test then does not see the states' units).
+  const Eigen::VectorXd d = detail::state_balance(sys.A, sys.B, sys.C);
+  const Eigen::MatrixXd ab = detail::balance_similarity(sys.A, d);
+  const Eigen::MatrixXd bb = d.cwiseInverse().asDiagonal() * sys.B, cb = sys.C * d.asDiagonal();
+  const double bn = bb.stableNorm(), cn = cb.stableNorm();
   if (bn == 0.0 || cn == 0.0) return 0.0;
-  const Eigen::MatrixXd b = sys.B / bn, c = sys.C / cn;
-  const Eigen::MatrixXd p = solve_lyapunov(sys.A.transpose(), b * b.transpose());
+  const Eigen::MatrixXd b = bb / bn, c = cb / cn;
+  const Eigen::MatrixXd p = solve_lyapunov(ab.transpose(), b * b.transpose());
   const double t = (c * p * c.transpose()).trace();
   return detail::require_finite_result(ref, "the H2 norm", bn * cn * std::sqrt(std::max(t, 0.0)));
 }

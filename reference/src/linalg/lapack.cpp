@@ -307,8 +307,18 @@ RealSchur real_schur(Eigen::MatrixXd&& t, SchurSelect select, bool allow_perturb
 
 } // namespace
 
+namespace {
+void require_select(SchurSelect select) {
+  if (select != SchurSelect::none && select != SchurSelect::open_left && select != SchurSelect::inside_unit)
+    throw domain_error("linalg::ordered_real_schur",
+                       "select must be SchurSelect::none, open_left or inside_unit, got SchurSelect(" +
+                           std::to_string(static_cast<int>(select)) + ")");
+}
+} // namespace
+
 RealSchur ordered_real_schur(const Eigen::MatrixXd& m, SchurSelect select) {
   require_square("linalg::ordered_real_schur", "M", m);
+  require_select(select);
   bool perturbed = false;
   return real_schur(Eigen::MatrixXd(m), select, false, perturbed);
 }
@@ -317,10 +327,31 @@ namespace detail {
 
 RealSchur ordered_real_schur_in_place(Eigen::MatrixXd&& m, SchurSelect select, bool& perturbed) {
   require_square("linalg::ordered_real_schur", "M", m);
+  require_select(select);
   return real_schur(std::move(m), select, true, perturbed);
 }
 
 } // namespace detail
+
+namespace {
+// Upper quasi-triangular in the sense of dtrsyl: zero below the first subdiagonal, and no two
+// consecutive non-zero subdiagonal entries (1x1 and 2x2 diagonal blocks only).
+void require_quasi_triangular(std::string_view fn, std::string_view name, const Eigen::MatrixXd& t) {
+  const Eigen::Index n = t.rows();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 2; i < n; ++i)
+      if (t(i, j) != 0.0)
+        throw domain_error(fn, std::string(name) + " must be upper quasi-triangular (zero below the first subdiagonal), got " +
+                                   std::string(name) + "(" + std::to_string(i) + "," + std::to_string(j) +
+                                   ") = " + format_value(t(i, j)));
+  for (Eigen::Index i = 0; i + 2 < n; ++i)
+    if (t(i + 1, i) != 0.0 && t(i + 2, i + 1) != 0.0)
+      throw domain_error(fn, std::string(name) + " must be upper quasi-triangular (diagonal blocks 1x1 or 2x2), got "
+                                                 "non-zero " + std::string(name) + "(" + std::to_string(i + 1) + "," +
+                                 std::to_string(i) + ") and " + std::string(name) + "(" + std::to_string(i + 2) + "," +
+                                 std::to_string(i + 1) + ")");
+}
+} // namespace
 
 Eigen::MatrixXd solve_sylvester_quasi_triangular(const Eigen::MatrixXd& ta,
                                                  const Eigen::MatrixXd& tb,
@@ -329,6 +360,8 @@ Eigen::MatrixXd solve_sylvester_quasi_triangular(const Eigen::MatrixXd& ta,
   constexpr std::string_view fn = "linalg::solve_sylvester_quasi_triangular";
   require_square(fn, "TA", ta);
   require_square(fn, "TB", tb);
+  require_quasi_triangular(fn, "TA", ta);
+  require_quasi_triangular(fn, "TB", tb);
   require_finite(fn, "C", c);
   if (c.rows() != ta.rows() || c.cols() != tb.rows())
     throw domain_error(fn, "C must be " + std::to_string(ta.rows()) + "x" +

@@ -43,7 +43,7 @@ struct CareOptions {
   PbhTolerance pbh{};
 };
 
-/// Result of solve_care().
+/// Result of solve_care(). Section 3.3.3 convention (\ref notation): `K` is the CARE solution.
 struct CareSolution {
   Eigen::MatrixXd K;                    ///< Stabilising solution (symmetric).
   /// care_relative_residual() of `K`, evaluated in double with \f$S = Y^TY\f$ factored. Its

@@ -11,7 +11,8 @@
 
 namespace walters::control {
 
-/// Result of an iterative CARE solver.
+/// Result of an iterative CARE solver. Section 3.3.3 convention (\ref notation): `K` is the
+/// CARE solution.
 struct IterativeCareSolution {
   Eigen::MatrixXd K;              ///< Stabilising solution (symmetric).
   double relative_residual = 0.0; ///< care_relative_residual() of `K`.

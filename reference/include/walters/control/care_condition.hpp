@@ -28,8 +28,8 @@ namespace walters::control {
 /// \param iterations power iterations (\f$\ge 1\f$; 4 are usually plenty).
 /// \return \f$\kappa \ge 0\f$ (dimensionless).
 /// \throws dimension_error, non_finite_error, r_not_positive_definite_error,
-///         q_not_symmetric_error; convergence_error when \f$A - SK\f$ is (nearly) singular
-///         in the Lyapunov sense; walters::domain_error when \f$K = 0\f$ or `iterations` < 1.
+///         q_not_symmetric_error; convergence_error when \f$A - SK\f$ is not Hurwitz (`K` not
+///         stabilising) or (nearly) singular in the Lyapunov sense; walters::domain_error when \f$K = 0\f$ or `iterations` < 1.
 [[nodiscard]] double care_condition_estimate(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                              const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
                                              const Eigen::MatrixXd& k, int iterations = 4);

@@ -59,9 +59,12 @@ struct FrequencyResponse {
 /// \param z a complex value. \return the phase in degrees.
 [[nodiscard]] double phase_deg(std::complex<double> z);
 
+/// Largest `count` logspace_omega() accepts (a grid of 8 MB).
+inline constexpr int max_logspace_count = 1 << 20;
+
 /// Logarithmically spaced frequencies \f$\omega_k = 10^{\,a + k(b-a)/(N-1)}\f$.
 /// \param lo first frequency \f$>0\f$ (rad/s). \param hi last frequency \f$>\f$ `lo`.
-/// \param count number of points \f$N \ge 2\f$.
+/// \param count number of points, \f$2 \le N \le\f$ max_logspace_count.
 /// \return the frequencies.
 /// \throws walters::domain_error on a bad range.
 [[nodiscard]] Eigen::VectorXd logspace_omega(double lo, double hi, int count);

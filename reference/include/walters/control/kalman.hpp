@@ -15,7 +15,8 @@
 
 namespace walters::control {
 
-/// Result of kalman().
+/// Result of kalman(). Section 6.2 convention (\ref notation): `L` the gain, `P` the Riccati
+/// solution.
 struct KalmanResult {
   Eigen::MatrixXd L;                 ///< filter gain \f$L = PC^TV^{-1}\f$ (\f$n\times p\f$)
   Eigen::MatrixXd P;                 ///< steady error covariance (symmetric, \f$\succeq 0\f$)

@@ -23,9 +23,17 @@ struct LoopChannelMargins {
   double gain_lower = 0.0;       ///< smallest stable gain factor (0 when stable down to 0)
   double gain_upper = 0.0;       ///< largest stable gain factor (\f$\infty\f$ beyond \f$10^6\f$)
   double phase_margin_deg = 0.0; ///< smallest destabilising phase, degrees (\f$\infty\f$ if none)
+  /// Frequency (rad/s) at which the loop crosses the imaginary axis at `gain_upper`: the phase
+  /// crossover of the upper gain margin (\f$\infty\f$ when `gain_upper` is).
+  double gain_upper_frequency = 0.0;
+  /// Frequency (rad/s) of the crossing at `gain_lower` (\f$\infty\f$ when stable down to 0).
+  double gain_lower_frequency = 0.0;
+  /// Frequency (rad/s) of the crossing at `phase_margin_deg`: the gain crossover
+  /// \f$|\mathcal L_i(j\omega)| = 1\f$ of the channel (\f$\infty\f$ when no phase destabilises).
+  double phase_margin_frequency = 0.0;
 };
 
-/// Margins of all channels.
+/// Margins of all channels. Section 6.2 convention (\ref notation).
 struct LoopMargins {
   std::vector<LoopChannelMargins> channels; ///< one per loop input
   double worst_gain_upper = 0.0;            ///< smallest `gain_upper`

@@ -18,7 +18,8 @@
 
 namespace walters::control {
 
-/// Result of lqg() and lqg_ltr().
+/// Result of lqg() and lqg_ltr(). Section 6.2 convention (\ref notation): `K` is the gain
+/// (lqr()'s `G`), `X` the control Riccati solution (lqr()'s `K`).
 struct LqgResult {
   Eigen::MatrixXd K;                  ///< regulator gain (\f$m\times n\f$), \f$u = -K\hat x\f$
   Eigen::MatrixXd L;                  ///< filter gain (\f$n\times p\f$)

@@ -12,7 +12,8 @@
 
 namespace walters::control {
 
-/// Result of lqr().
+/// Result of lqr(). Section 3.3.3 convention (\ref notation): `K` is the CARE solution, `G`
+/// the gain, \f$u = -Gx\f$.
 struct LqrResult {
   Eigen::MatrixXd K;                 ///< Stabilising CARE solution (symmetric, \f$\succeq 0\f$).
   Eigen::MatrixXd G;                 ///< Gain \f$G = R^{-1}B^TK\f$ (\f$m\times n\f$), \f$u=-Gx\f$.

@@ -28,7 +28,7 @@ struct ChannelMargins {
                                     ///< shifts \f$\pm 60°(1-10^{-6})\f$ in this channel.
 };
 
-/// Margins of an LQR design.
+/// Margins of an LQR design. Section 3.3.3 convention (\ref notation): `G` the gain.
 struct LqrMargins {
   double min_return_difference = 0.0; ///< \f$\min_\omega \sigma_{\min}(R^{1/2}(I+L)R^{-1/2})\f$.
   double omega_at_min = 0.0;          ///< Frequency of that minimum (rad/s).

@@ -22,11 +22,12 @@ struct StateSpace {
 
 /// Checks the shapes (\f$n \ge 1\f$, \f$m, p \ge 1\f$) and that every entry is finite.
 ///
-/// \param reference the item named in the exception, e.g. "Section 6.2 LQG" (not null).
-/// \param name the argument as the caller knows it, e.g. "controller" (not null).
+/// \param reference the item named in the exception, e.g. "Section 6.2 LQG" (not null, not
+///        empty).
+/// \param name the argument as the caller knows it, e.g. "controller" (not null, not empty).
 /// \param sys the system.
-/// \throws dimension_error, non_finite_error; walters::domain_error for a null `reference` or
-///         `name`.
+/// \throws dimension_error, non_finite_error; walters::domain_error for a null or empty
+///         `reference` or `name`.
 void check_state_space(const char* reference, const char* name, const StateSpace& sys);
 
 /// Closed loop of a plant \f$P\f$ (inputs \f$[w; u]\f$, outputs \f$[z; y]\f$) and a controller
