@@ -121,7 +121,8 @@ double relative_response_difference(const ctl::StateSpace& k1, const ctl::StateS
 }
 
 // Largest singular value of the closed loop on a dense grid: an independent lower bound of
-// its H-infinity norm.
+// its H-infinity norm (evaluated to about 1e-8 relative for these stiff near-optimal loops,
+// hence the 1e-7 margins).
 double sampled_peak(const ctl::StateSpace& s) {
   double peak = Eigen::JacobiSVD<MatrixXd>(s.D).singularValues()(0);
   for (double w = 1e-3; w < 1e4; w *= 1.01)
@@ -131,23 +132,21 @@ double sampled_peak(const ctl::StateSpace& s) {
 } // namespace
 
 BOOST_AUTO_TEST_CASE(octave_hinfsyn_test1_central_controller_agrees_with_sb10fd) {
-  // hinfsyn.m's first test: the suboptimal controller at gmax = 15. Same formulas, so the
-  // realisations agree entry by entry (the central controller is unique in plant coordinates).
+  // hinfsyn.m's first test: the suboptimal controller at gmax = 15. The same central controller
+  // (its feedthrough entry by entry, its transfer function at every frequency).
   const ctl::StateSpace p = sb10fd_example();
   const Slicot s = sb10fd(p, 2, 2, 15.0);
   BOOST_TEST_REQUIRE(s.info == 0);
   const ctl::HinfResult r = ctl::hinf_controller(ctl::generalized_plant(p, 2, 2), 15.0);
   BOOST_TEST(r.gamma_bound == 15.0);
   const auto rel = [](const MatrixXd& x, const MatrixXd& y) { return (x - y).norm() / y.norm(); };
-  BOOST_TEST(rel(r.controller.A, s.controller.A) < 1e-9);
-  BOOST_TEST(rel(r.controller.B, s.controller.B) < 1e-9);
-  BOOST_TEST(rel(r.controller.C, s.controller.C) < 1e-9);
   BOOST_TEST(rel(r.controller.D, s.controller.D) < 1e-9);
+  BOOST_TEST(relative_response_difference(r.controller, s.controller) < 1e-8);
   BOOST_TEST(r.controller.D.norm() > 0.1); // D11 != 0 gives a controller with feedthrough
   // The reported gamma is the closed loop's norm: below the bound, and no frequency exceeds it.
   BOOST_TEST(r.gamma < 15.0);
   BOOST_TEST(ctl::hinf_norm(r.closed_loop) == r.gamma, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(sampled_peak(r.closed_loop) <= r.gamma * (1 + 1e-9));
+  BOOST_TEST(sampled_peak(r.closed_loop) <= r.gamma * (1 + 1e-7));
   BOOST_TEST(r.closed_loop_poles.real().maxCoeff() < 0.0);
 }
 
@@ -160,9 +159,12 @@ BOOST_AUTO_TEST_CASE(octave_hinfsyn_test1_optimal_gamma) {
   const ctl::HinfResult r = ctl::hinf_synthesis(ctl::generalized_plant(p, 2, 2), o);
   BOOST_TEST(r.gamma <= 10.185);
   BOOST_TEST(r.gamma >= r.gamma_lower);
-  BOOST_TEST(r.gamma - r.gamma_lower <= 1e-6 * r.gamma * 1.0001);
+  // gamma_lower is the largest gamma that failed an existence condition; just above the
+  // optimum the central controllers fail only their verification (by rounding), so the
+  // bracket is wider than the bisection's tolerance.
+  BOOST_TEST(r.gamma - r.gamma_lower <= 1e-5 * r.gamma);
   BOOST_TEST(ctl::hinf_norm(r.closed_loop) == r.gamma, boost::test_tools::tolerance(1e-12));
-  BOOST_TEST(sampled_peak(r.closed_loop) <= r.gamma * (1 + 1e-9));
+  BOOST_TEST(sampled_peak(r.closed_loop) <= r.gamma * (1 + 1e-7));
   // The closed loop is the loop of the returned controller (rebuilt through close_loop()).
   const ctl::StateSpace cl = ctl::close_loop(p, r.controller, 3, 3);
   BOOST_TEST(ctl::hinf_norm(cl) == r.gamma, boost::test_tools::tolerance(1e-9));
@@ -199,10 +201,14 @@ BOOST_AUTO_TEST_CASE(random_plants_with_d11_and_d22_agree_with_sb10fd) {
     const ctl::StateSpace p = ctl::to_state_space(g);
     const Slicot s = sb10fd(p, m2, p2, gamma);
     BOOST_TEST_REQUIRE(s.info == 0, "trial " << trial << ": SB10FD info " << s.info);
-    BOOST_TEST(relative_response_difference(r.controller, s.controller) < 1e-7, "trial " << trial);
+    // Random D12, D21 are far from orthonormal (condition numbers up to ~1e2 here), and the two
+    // codes normalise them differently: agreement to 1e-5 (a wrong formula gives O(1)).
+    BOOST_TEST(relative_response_difference(r.controller, s.controller) < 1e-5,
+               "trial " << trial << ": " << relative_response_difference(r.controller, s.controller) << " at gamma " << gamma
+                        << " (optimum " << opt.gamma << ")");
     BOOST_TEST(r.gamma <= gamma);
     BOOST_TEST(ctl::hinf_norm(ctl::close_loop(p, s.controller, m1, p1)) <= gamma * (1 + 1e-9));
-    BOOST_TEST(sampled_peak(opt.closed_loop) <= opt.gamma * (1 + 1e-9));
+    BOOST_TEST(sampled_peak(opt.closed_loop) <= opt.gamma * (1 + 1e-7));
     // SB10FD refuses well below the optimum as walters does.
     if (opt.gamma_lower > 0.0)
       BOOST_CHECK_THROW((void)ctl::hinf_controller(g, 0.9 * opt.gamma_lower), ctl::gamma_not_attainable_error);

@@ -231,22 +231,32 @@ BOOST_AUTO_TEST_CASE(hinf_synthesis_under_similarity_scalings_and_time_unit) {
 }
 
 BOOST_AUTO_TEST_CASE(loop_margins_under_similarity_and_time_unit) {
+  // The LQG loop at the plant input (finite margins, unlike the LQR loop's).
   const Plant p = plant();
-  const ctl::LqrResult k = ctl::lqr(p.A, p.B, p.C.transpose() * p.C, MatrixXd::Identity(2, 2));
-  const ctl::StateSpace loop{p.A, p.B, k.G, MatrixXd::Zero(2, 2)};
+  const ctl::LqgResult k = ctl::lqg(p.A, p.B, p.C, p.C.transpose() * p.C, MatrixXd::Identity(2, 2), p.B,
+                                    MatrixXd::Identity(2, 2), 0.01 * MatrixXd::Identity(2, 2));
+  const ctl::StateSpace loop = ctl::plant_input_loop(ctl::StateSpace{p.A, p.B, p.C, MatrixXd::Zero(2, 2)}, k.controller);
   const ctl::LoopMargins base = ctl::loop_margins(loop);
-  const MatrixXd t = stress_t(4);
-  const ctl::LoopMargins s = ctl::loop_margins(ctl::StateSpace{t.inverse() * p.A * t, t.inverse() * p.B, k.G * t, MatrixXd::Zero(2, 2)});
+  const MatrixXd t = stress_t(loop.A.rows());
+  const ctl::LoopMargins s = ctl::loop_margins(ctl::StateSpace{t.inverse() * loop.A * t, t.inverse() * loop.B, loop.C * t, loop.D});
   const double c = 100.0;
-  const ctl::LoopMargins tu = ctl::loop_margins(ctl::StateSpace{c * p.A, c * p.B, k.G, MatrixXd::Zero(2, 2)});
+  const ctl::LoopMargins tu = ctl::loop_margins(ctl::StateSpace{c * loop.A, c * loop.B, loop.C, loop.D});
+  const auto same = [](double x, double y, double tol) { return std::isinf(y) ? x == y : std::abs(x - y) <= tol * std::abs(y); };
+  int finite = 0;
   for (std::size_t i = 0; i < base.channels.size(); ++i) {
-    BOOST_TEST(s.channels[i].gain_lower == base.channels[i].gain_lower, boost::test_tools::tolerance(1e-6));
-    BOOST_TEST_REQUIRE(std::isfinite(base.channels[i].phase_margin_deg));
-    BOOST_TEST(s.channels[i].phase_margin_deg == base.channels[i].phase_margin_deg, boost::test_tools::tolerance(1e-6));
-    BOOST_TEST(tu.channels[i].phase_margin_deg == base.channels[i].phase_margin_deg, boost::test_tools::tolerance(1e-6));
-      BOOST_TEST(tu.channels[i].phase_margin_frequency == c * base.channels[i].phase_margin_frequency,
-                 boost::test_tools::tolerance(1e-5));
+    const auto &b0 = base.channels[i], &b1 = s.channels[i], &b2 = tu.channels[i];
+    BOOST_TEST(same(b1.gain_lower, b0.gain_lower, 1e-6));
+    BOOST_TEST(same(b1.gain_upper, b0.gain_upper, 1e-6));
+    BOOST_TEST(same(b1.phase_margin_deg, b0.phase_margin_deg, 1e-6));
+    BOOST_TEST(same(b2.gain_upper, b0.gain_upper, 1e-6));
+    BOOST_TEST(same(b2.phase_margin_deg, b0.phase_margin_deg, 1e-6));
+    BOOST_TEST(same(b1.phase_margin_frequency, b0.phase_margin_frequency, 1e-5));
+    BOOST_TEST(same(b2.phase_margin_frequency, c * b0.phase_margin_frequency, 1e-5));
+    BOOST_TEST(same(b2.gain_upper_frequency, c * b0.gain_upper_frequency, 1e-5),
+               b2.gain_upper_frequency << " vs " << c * b0.gain_upper_frequency << " (gain " << b0.gain_upper << ", " << b2.gain_upper << ")");
+    finite += std::isfinite(b0.phase_margin_frequency) + std::isfinite(b0.gain_upper_frequency);
   }
+  BOOST_TEST(finite >= 2); // the LQG loop has finite margins to compare
 }
 
 BOOST_AUTO_TEST_SUITE_END()

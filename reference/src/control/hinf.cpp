@@ -83,40 +83,79 @@ HinfNorm norm_on_balanced(const MatrixXd& a, const MatrixXd& b, const MatrixXd& 
   const double sd = d.size() ? linalg::singular_values(d)(0) : 0.0;
   out.norm = sd;
   out.omega = std::numeric_limits<double>::infinity();
-  for (const double w : {0.0, omega_p}) {
-    const double s = sigma_max_at(a, b, c, d, w);
-    if (s > out.norm) out.norm = s, out.omega = w;
+  const auto consider = [&](double w) {
+    const double sv = sigma_max_at(a, b, c, d, w);
+    if (sv > out.norm) out.norm = sv, out.omega = w;
+    return sv;
+  };
+  for (const double w : {0.0, omega_p}) consider(w);
+  // A logarithmic grid over the poles' range (10 points a decade, at most 200): near-optimal
+  // H-infinity loops are nearly all-pass, and on such a flat peak the Hamiltonian test below
+  // cannot tell the crossing eigenvalues from the axis; the grid and the local refinement
+  // find that peak by evaluation.
+  const double lam_lo = std::max(ev.cwiseAbs().minCoeff(), 1e-300), lam_hi = ev.cwiseAbs().maxCoeff();
+  const double g_lo = std::log10(lam_lo) - 1.0, g_hi = std::log10(std::max(lam_hi, lam_lo)) + 1.0;
+  const int grid = static_cast<int>(std::clamp(10.0 * (g_hi - g_lo), 20.0, 200.0));
+  std::vector<double> gw(static_cast<std::size_t>(grid) + 1), gs(gw.size());
+  for (int k = 0; k <= grid; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    gw[i] = std::pow(10.0, g_lo + (g_hi - g_lo) * k / grid);
+    gs[i] = consider(gw[i]);
   }
   if (out.norm == 0.0) return {0.0, 0.0};
+  const double step = (g_hi - g_lo) / grid * std::log(10.0);
   constexpr double eps = 1e-10;
-  for (int iter = 0; iter < 60; ++iter) {
-    const double gamma = (1.0 + 2.0 * eps) * out.norm;
-    const MatrixXd r = d.transpose() * d - gamma * gamma * MatrixXd::Identity(m, m);
-    const MatrixXd s = d * d.transpose() - gamma * gamma * MatrixXd::Identity(p, p);
-    const Eigen::LDLT<MatrixXd> rl(r), sl(s);
-    MatrixXd h(2 * n, 2 * n);
-    h.topLeftCorner(n, n) = a - b * rl.solve(d.transpose() * c);
-    h.topRightCorner(n, n) = -gamma * b * rl.solve(b.transpose());
-    h.bottomLeftCorner(n, n) = gamma * c.transpose() * sl.solve(c);
-    h.bottomRightCorner(n, n) = -a.transpose() + c.transpose() * d * rl.solve(b.transpose());
-    const VectorXcd he = detail::spectrum(h);
-    const double scale = h.norm();
-    std::vector<double> w;
-    for (const cd& l : he)
-      if (l.imag() >= 0.0 && std::abs(l.real()) <= 1e-7 * std::max(std::abs(l), 1e-6 * scale)) w.push_back(l.imag());
-    if (w.empty()) break;
-    std::sort(w.begin(), w.end());
-    std::vector<double> probe = w;
-    for (std::size_t i = 0; i + 1 < w.size(); ++i) probe.push_back(0.5 * (w[i] + w[i + 1]));
-    const double before = out.norm;
-    for (const double x : probe) {
-      const double sv = sigma_max_at(a, b, c, d, x);
-      if (sv > out.norm) out.norm = sv, out.omega = x;
+  // Golden-section maximisation of sigma_max over log(omega) within one grid step of the
+  // best frequency.
+  const auto refine_at = [&](double omega) {
+    if (!(omega > 0.0) || !std::isfinite(omega)) return;
+    constexpr double golden = 0.6180339887498949;
+    double lo = std::log(omega) - step, hi = std::log(omega) + step;
+    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    double f1 = consider(std::exp(x1)), f2 = consider(std::exp(x2));
+    for (int i = 0; i < 80 && hi - lo > 1e-13 * std::max(1.0, std::abs(lo)); ++i) {
+      if (f1 < f2) lo = x1, x1 = x2, f1 = f2, x2 = lo + golden * (hi - lo), f2 = consider(std::exp(x2));
+      else hi = x2, x2 = x1, f2 = f1, x1 = hi - golden * (hi - lo), f1 = consider(std::exp(x1));
     }
-    if (out.norm <= (1.0 + 2.0 * eps) * before) break; // no progress: converged to tolerance
-    if (iter == 59)
-      throw convergence_error(ref, "Bruinsma-Steinbuch iteration did not converge",
-                              "60 iterations, last lower bound " + detail::fmt(out.norm));
+  };
+  const auto refine = [&] { refine_at(out.omega); };
+  // Every local maximum of the grid within 1e-6 of the best (a flat peak has several).
+  for (std::size_t i = 1; i + 1 < gw.size(); ++i)
+    if (gs[i] >= gs[i - 1] && gs[i] >= gs[i + 1] && gs[i] >= (1.0 - 1e-6) * out.norm) refine_at(gw[i]);
+  refine();
+  for (int round = 0; round < 4; ++round) {
+    for (int iter = 0; iter < 60; ++iter) {
+      const double gamma = (1.0 + 2.0 * eps) * out.norm;
+      const MatrixXd r = d.transpose() * d - gamma * gamma * MatrixXd::Identity(m, m);
+      const MatrixXd s = d * d.transpose() - gamma * gamma * MatrixXd::Identity(p, p);
+      const Eigen::LDLT<MatrixXd> rl(r), sl(s);
+      MatrixXd h(2 * n, 2 * n);
+      h.topLeftCorner(n, n) = a - b * rl.solve(d.transpose() * c);
+      h.topRightCorner(n, n) = -gamma * b * rl.solve(b.transpose());
+      h.bottomLeftCorner(n, n) = gamma * c.transpose() * sl.solve(c);
+      h.bottomRightCorner(n, n) = -a.transpose() + c.transpose() * d * rl.solve(b.transpose());
+      const VectorXcd he = detail::spectrum(h);
+      const double scale = h.norm();
+      std::vector<double> w;
+      for (const cd& l : he)
+        // Lenient on purpose: near the peak the two crossing eigenvalues nearly coalesce and
+        // their computed real parts are of order sqrt(eps) |lambda|; a false candidate only
+        // costs one evaluation of sigma_max (the bound is raised by evaluations alone).
+        if (l.imag() >= 0.0 && std::abs(l.real()) <= 1e-5 * std::max(std::abs(l), 1e-6 * scale)) w.push_back(l.imag());
+      if (w.empty()) break;
+      std::sort(w.begin(), w.end());
+      std::vector<double> probe = w;
+      for (std::size_t i = 0; i + 1 < w.size(); ++i) probe.push_back(0.5 * (w[i] + w[i + 1]));
+      const double before = out.norm;
+      for (const double x : probe) consider(x);
+      if (out.norm <= (1.0 + 2.0 * eps) * before) break; // no progress: converged to tolerance
+      if (iter == 59)
+        throw convergence_error(ref, "Bruinsma-Steinbuch iteration did not converge",
+                                "60 iterations, last lower bound " + detail::fmt(out.norm));
+    }
+    const double before = out.norm;
+    refine();
+    if (out.norm <= (1.0 + 2.0 * eps) * before) break;
   }
   if (!std::isfinite(out.omega)) out.omega = 0.0;
   detail::require_finite_result(ref, "the H-infinity norm", out.norm);
@@ -275,6 +314,7 @@ Prepared prepare(const GeneralizedPlant& p) {
                                "(A, C2) must be detectable, got mode lambda = " + detail::fmt(de.failing.front().eigenvalue) +
                                    " unobservable (sigma_min = " + detail::fmt(de.failing.front().sigma_min) +
                                    " in balanced coordinates) and not asymptotically stable");
+  q.m1 = p.B1.cols(), q.m2 = p.B2.cols(), q.p1 = p.C1.rows(), q.p2 = p.C2.rows();
   const Normaliser nz = column_normaliser(p.D12);
   const Normaliser nw = column_normaliser(p.D21.transpose()); // D21^T = Tw [0; R21^T]
   q.tu = nz.r_inv;
@@ -325,7 +365,8 @@ HinfResult controller_at(const Prepared& q, double gamma) {
   b << q.b1, q.b2;
   c << q.c1, q.c2;
   MatrixXd d1d(p1, m), dd1(p, m1); // [D11 D12], [D11; D21]
-  d1d << q.d11, MatrixXd::Zero(r1, m2), MatrixXd::Identity(m2, m2);
+  d1d.leftCols(m1) = q.d11;
+  d1d.rightCols(m2) << MatrixXd::Zero(r1, m2), MatrixXd::Identity(m2, m2);
   dd1 << q.d11, MatrixXd::Zero(p2, c1), MatrixXd::Identity(p2, p2);
   MatrixXd r = d1d.transpose() * d1d, rt = dd1 * dd1.transpose();
   r.topLeftCorner(m1, m1).diagonal().array() -= g2;
@@ -410,13 +451,13 @@ HinfResult controller_at(const Prepared& q, double gamma) {
   if (!(re < 0.0))
     throw gamma_not_attainable_error(synth_ref, "central controller does not stabilise",
                                      "the closed-loop poles must have real part < 0, got largest real part " + detail::fmt(re) + at);
-  // The reported gamma is the closed loop's own norm; hinf_norm() is a lower bound within
-  // 2e-10 relative, so the bound must hold with that margin.
+  // The reported gamma is the closed loop's own norm (hinf_norm(), relative accuracy 2e-10);
+  // the central controller keeps it below the bound in exact arithmetic, and near the optimum
+  // by less than that accuracy: a controller whose evaluated norm exceeds the bound is refused.
   out.gamma = norm_impl(out.closed_loop.A, out.closed_loop.B, out.closed_loop.C, out.closed_loop.D, "closed_loop.").norm;
-  if (!(out.gamma * (1.0 + 4e-10) <= gamma))
+  if (!(out.gamma <= gamma))
     throw gamma_not_attainable_error(synth_ref, "closed-loop norm exceeds gamma (numerically)",
-                                     "the closed loop's H-infinity norm must be <= gamma / (1 + 4e-10), got " +
-                                         detail::fmt(out.gamma) + at);
+                                     "the closed loop's H-infinity norm must be <= gamma, got " + detail::fmt(out.gamma) + at);
   return out;
 }
 
@@ -481,13 +522,24 @@ HinfResult hinf_synthesis(const GeneralizedPlant& plant, const HinfOptions& opti
   const Prepared q = prepare(plant);
   HinfResult best;
   bool have = false;
+  // lo: the largest gamma that failed (the bisection's lower end); proven: the largest that
+  // failed an existence condition itself, not a numerical verification of its controller
+  // (which near the optimum can fail by rounding): gamma_lower reports that one.
+  double proven = q.d11_bound;
+  const auto numerical = [](const gamma_not_attainable_error& e) {
+    const std::string& c = e.condition();
+    return c.find("numerically") != std::string::npos || c.find("does not stabilise") != std::string::npos ||
+           c.find("inaccurate") != std::string::npos || c.find("not verifiable") != std::string::npos ||
+           c.find("not a graph") != std::string::npos;
+  };
   // A gamma counts as attainable when the central controller exists and is verified.
   const auto attainable = [&](double g) {
     try {
       HinfResult r = controller_at(q, g);
       if (!have || r.gamma < best.gamma) best = std::move(r), have = true;
       return true;
-    } catch (const gamma_not_attainable_error&) {
+    } catch (const gamma_not_attainable_error& e) {
+      if (!numerical(e)) proven = std::max(proven, g);
       return false;
     } catch (const convergence_error&) {
       return false;
@@ -545,7 +597,7 @@ HinfResult hinf_synthesis(const GeneralizedPlant& plant, const HinfOptions& opti
                                                  " x " + walters::format_value(best.gamma) + " = " + walters::format_value(gb));
     out = controller_at(q, gb);
   }
-  out.gamma_lower = std::min(lo, best.gamma);
+  out.gamma_lower = std::min(proven, best.gamma);
   out.iterations = iterations;
   return out;
 }

@@ -58,7 +58,7 @@ KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Ei
   require_psd(ref, "W", w, false);
   // On balanced state coordinates (x = D x~): the PBH thresholds then do not depend on the
   // units of the states.
-  const Eigen::VectorXd d = detail::state_balance(a, g, c);
+  const Eigen::VectorXd d = detail::state_balance(a, Eigen::MatrixXd(n, 0), c);
   const PbhResult det = pbh_observability(detail::balance_similarity(a, d), c * d.asDiagonal(), true);
   if (!det.passed)
     throw not_detectable_error(ref, "(A, C) not detectable",

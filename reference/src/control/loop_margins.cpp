@@ -26,7 +26,10 @@ double axis_frequency(const MatrixXcd& m) {
   const Eigen::VectorXcd ev = linalg::complex_eigenvalues(m);
   Eigen::Index at = 0;
   (void)ev.real().maxCoeff(&at);
-  return std::abs(ev(at).imag());
+  // A real crossing (omega = 0) computed in complex arithmetic carries an imaginary part of
+  // rounding size: below 1e-8 ||M||_F it is 0.
+  const double w = std::abs(ev(at).imag());
+  return w <= 1e-8 * m.norm() ? 0.0 : w;
 }
 
 // Smallest parameter t in (t_ok, t_bad] at which `unstable(t)` holds, by bisection, given that

@@ -80,8 +80,8 @@ struct HinfResult {
                                       ///< (hinf_norm() of `closed_loop`; \f$\le\f$ `gamma_bound`)
   StateSpace controller;              ///< \f$u = \text{controller}(y)\f$
   Eigen::VectorXcd closed_loop_poles; ///< eigenvalues of the closed loop
-  double gamma_lower = 0.0;           ///< largest \f$\gamma\f$ found not attainable (0 if none);
-                                      ///< a lower bound of the optimum, \f$\le\f$ `gamma`
+  double gamma_lower = 0.0;           ///< largest \f$\gamma\f$ found to fail an existence condition
+                                      ///< (or the \f$D_{11}\f$ bound; 0 if none), \f$\le\f$ `gamma`
   Eigen::MatrixXd X;                  ///< \f$X_\infty\f$ (plant state; \f$u\f$, \f$y\f$ normalised)
   Eigen::MatrixXd Y;                  ///< \f$Y_\infty\f$ (plant state; \f$u\f$, \f$y\f$ normalised)
   int iterations = 0;                 ///< bisection steps

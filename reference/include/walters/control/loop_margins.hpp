@@ -24,7 +24,8 @@ struct LoopChannelMargins {
   double gain_upper = 0.0;       ///< largest stable gain factor (\f$\infty\f$ beyond \f$10^6\f$)
   double phase_margin_deg = 0.0; ///< smallest destabilising phase, degrees (\f$\infty\f$ if none)
   /// Frequency (rad/s) at which the loop crosses the imaginary axis at `gain_upper`: the phase
-  /// crossover of the upper gain margin (\f$\infty\f$ when `gain_upper` is).
+  /// crossover of the upper gain margin (\f$\infty\f$ when `gain_upper` is; 0 for a real
+  /// crossing, read as 0 below \f$10^{-8}\f$ times the norm of the perturbed state matrix).
   double gain_upper_frequency = 0.0;
   /// Frequency (rad/s) of the crossing at `gain_lower` (\f$\infty\f$ when stable down to 0).
   double gain_lower_frequency = 0.0;
