@@ -100,7 +100,7 @@ inline Table control_robust_table() {
       {"walters::control::hinf_controller", hs, {"gamma must be finite and > 0", "got -1"}, [=] { (void)ct::hinf_controller(hp, -1.0); }},
       {"walters::control::hinf_controller", hs, {"gamma", "got 1e-300"}, [=] { (void)ct::hinf_controller(hp, 1e-300); }},
       {"walters::control::hinf_controller", hs, {"spectral radius condition fails", "rho(X_inf Y_inf) must be < gamma^2 = 4", "got"}, [=] { (void)ct::hinf_controller(hp, 2.0); }, K::control},
-      {"walters::control::hinf_controller", hs, {"gamma not above the D11 bound", "max(sigma[D1111 D1112], sigma[D1111; D1121]) = 10", "at gamma = 5"}, [=] { (void)ct::hinf_controller(hp_with([](ct::GeneralizedPlant& p) { p.D11(0, 0) = 10.0; }), 5.0); }, K::control},
+      {"walters::control::hinf_controller", hs, {"gamma not above the D11 bound", "max(sigma[D1111 D1112], sigma[D1111; D1121]) = 10", "got 5"}, [=] { (void)ct::hinf_controller(hp_with([](ct::GeneralizedPlant& p) { p.D11(0, 0) = 10.0; }), 5.0); }, K::control},
       {"walters::control::hinf_synthesis", hs, {"options.gamma_max must exceed the D11 bound 10", "got 8"}, [=] { (void)ct::hinf_synthesis(hp_with([](ct::GeneralizedPlant& p) { p.D11(0, 0) = 10.0; }), opts_with([](ct::HinfOptions& o) { o.gamma_max = 8.0; })); }, K::control},
       {"walters::control::hinf_synthesis", hs, {"options.backoff x gamma_opt must be <= options.gamma_max", "got"}, [=] { (void)ct::hinf_synthesis(hp, opts_with([](ct::HinfOptions& o) { o.backoff = std::numeric_limits<double>::max(); })); }},
       {"walters::control::hinf_norm", hn, {"sys.B must be 2xm with m >= 1", "got 1x1"}, [=] { (void)ct::hinf_norm(ct::StateSpace{stable_a, m1(1.0), c, m1(0.0)}); }, K::dimension},

@@ -147,7 +147,7 @@ std::vector<Design> designs(const Plant& p, const MatrixXd& q, const MatrixXd& r
   ctl::HinfOptions o;
   o.backoff = choices::hinf_backoff;
   const auto h = ctl::hinf_synthesis(gp, o);
-  gamma_opt = h.gamma / choices::hinf_backoff;
+  gamma_opt = h.gamma_bound / choices::hinf_backoff; // gamma: the closed loop's evaluated norm
   out.push_back({"Hinf", h.controller, false, h.gamma});
   return out;
 }

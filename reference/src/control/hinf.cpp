@@ -360,7 +360,8 @@ HinfResult controller_at(const Prepared& q, double gamma) {
   if (!(gamma > q.d11_bound * (1.0 + 1e-12)))
     throw gamma_not_attainable_error(synth_ref, "gamma not above the D11 bound",
                                      "gamma must exceed max(sigma[D1111 D1112], sigma[D1111; D1121]) = " +
-                                         detail::fmt(q.d11_bound) + " (the part of D11 no controller reaches)" + at);
+                                         detail::fmt(q.d11_bound) + " (the part of D11 no controller reaches), got " +
+                                         detail::fmt(gamma));
   MatrixXd b(n, m), c(p, n);
   b << q.b1, q.b2;
   c << q.c1, q.c2;
