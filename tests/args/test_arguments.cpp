@@ -15,6 +15,7 @@
 #include "probes_aero.hpp"
 #include "probes_annular.hpp"
 #include "probes_control.hpp"
+#include "probes_control_parametric.hpp"
 #include "probes_control_robust.hpp"
 #include "probes_core.hpp"
 #include "probes_linalg.hpp"
@@ -44,6 +45,7 @@ const std::vector<wa::Table>& tables() {
   static const std::vector<wa::Table> all = {wa::core_table(),    wa::aero_table(),
                                              wa::annular_table(), wa::vortex_table(),
                                              wa::control_table(), wa::control_robust_table(),
+                                             wa::control_parametric_table(),
                                              wa::towed_table(),   wa::maglev_table(),
                                              wa::linalg_table()};
   return all;

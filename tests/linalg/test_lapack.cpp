@@ -129,6 +129,35 @@ BOOST_AUTO_TEST_CASE(ordered_schur_and_sylvester) {
                     la::lapack_error);
 }
 
+BOOST_AUTO_TEST_CASE(generalized_eigenvalues_of_a_pencil) {
+  // B invertible: the eigenvalues of B^-1 A. B singular of rank n - 1: one infinite eigenvalue
+  // (beta = 0) and the finite ones of det(A - lambda B) = 0, here A = diag(1, 2, 3), B = diag(1, 1, 0).
+  const MatrixXd a = (MatrixXd(3, 3) << 2, 1, 0, -1, 3, 1, 0.5, 0, 1).finished();
+  const MatrixXd b = (MatrixXd(3, 3) << 1, 0.2, 0, 0, 2, 0.1, 0, 0, 0.5).finished();
+  const auto g = la::generalized_eigenvalues(a, b);
+  const Eigen::VectorXcd want = la::eigenvalues(b.inverse() * a);
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    const std::complex<double> l = g.alpha(i) / g.beta(i);
+    double best = 1e300;
+    for (Eigen::Index j = 0; j < 3; ++j) best = std::min(best, std::abs(l - want(j)));
+    BOOST_TEST(best <= 1e-13 * std::abs(l));
+  }
+  const auto s = la::generalized_eigenvalues(Eigen::Vector3d(1, 2, 3).asDiagonal(), Eigen::Vector3d(1, 1, 0).asDiagonal());
+  std::vector<double> finite;
+  int infinite = 0;
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    if (s.beta(i) == 0.0) ++infinite;
+    else finite.push_back(s.alpha(i).real() / s.beta(i));
+  }
+  std::sort(finite.begin(), finite.end());
+  BOOST_TEST(infinite == 1);
+  BOOST_TEST(finite.size() == 2U);
+  BOOST_TEST(std::abs(finite[0] - 1.0) <= 1e-15);
+  BOOST_TEST(std::abs(finite[1] - 2.0) <= 1e-15);
+  WALTERS_CHECK_DOMAIN_ERROR(la::generalized_eigenvalues(a, MatrixXd::Identity(2, 2)), "linalg::generalized_eigenvalues",
+                             "B must have the order of A", "2x2");
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_names_the_function_the_argument_and_the_value) {
   MatrixXd bad = MatrixXd::Identity(2, 2);
   bad(1, 0) = nan;

@@ -73,6 +73,24 @@ Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a) {
   return out;
 }
 
+GeneralizedEigenvalues generalized_eigenvalues(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  constexpr const char* fn = "linalg::generalized_eigenvalues";
+  require_square(fn, "A", a);
+  require_square(fn, "B", b);
+  if (b.rows() != a.rows())
+    throw domain_error(fn, "B must have the order of A (" + std::to_string(a.rows()) + "), got " +
+                               std::to_string(b.rows()) + "x" + std::to_string(b.cols()));
+  Eigen::MatrixXd wa = a, wb = b;
+  const lapack_int n = as_int(a.rows());
+  Eigen::VectorXd ar(n), ai(n), be(n);
+  const lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'N', n, wa.data(), n, wb.data(), n,
+                                        ar.data(), ai.data(), be.data(), nullptr, 1, nullptr, 1);
+  check_info("dggev", info, "QZ iteration failed to converge");
+  GeneralizedEigenvalues out{Eigen::VectorXcd(n), be};
+  for (lapack_int i = 0; i < n; ++i) out.alpha(i) = {ar(i), ai(i)};
+  return out;
+}
+
 Eigen::VectorXcd complex_eigenvalues(const Eigen::MatrixXcd& a) {
   require_square("linalg::complex_eigenvalues", "A", a);
   Eigen::MatrixXcd w = a;

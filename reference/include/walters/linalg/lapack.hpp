@@ -11,6 +11,7 @@
 /// |---|---|
 /// | eigenvalues(), eigen_decomposition() | `dgeev` (balanced Hessenberg QR) |
 /// | complex_eigenvalues() | `zgeev` |
+/// | generalized_eigenvalues() | `dggev` (QZ) |
 /// | symmetric_eigenvalues() | `dsyevd` |
 /// | singular_values(), complex_singular_values(), thin_svd() | `dgesdd` / `zgesdd` |
 /// | hessenberg() | `dgehrd` + `dorghr` |
@@ -52,6 +53,19 @@ private:
 /// Eigenvalues of a real square matrix, in LAPACK's order (conjugate pairs adjacent, positive
 /// imaginary part first). \throws walters::domain_error, lapack_error.
 [[nodiscard]] Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a);
+
+/// Eigenvalues of a real pencil \f$A - \lambda B\f$, as LAPACK's pairs
+/// \f$\lambda_i = \alpha_i/\beta_i\f$ (\f$\beta_i = 0\f$: an infinite eigenvalue).
+struct GeneralizedEigenvalues {
+  Eigen::VectorXcd alpha; ///< \f$\alpha_i\f$ (conjugate pairs adjacent).
+  Eigen::VectorXd beta;   ///< \f$\beta_i \ge 0\f$.
+};
+
+/// Generalized eigenvalues \f$\det(A - \lambda B) = 0\f$ of two real square matrices of one
+/// order (`dggev`, QZ). A singular pencil (\f$\det(A - \lambda B) \equiv 0\f$) shows as
+/// \f$\alpha_i = \beta_i = 0\f$ pairs. \throws walters::domain_error, lapack_error.
+[[nodiscard]] GeneralizedEigenvalues generalized_eigenvalues(const Eigen::MatrixXd& a,
+                                                             const Eigen::MatrixXd& b);
 
 /// Eigenvalues of a complex square matrix. \throws walters::domain_error, lapack_error.
 [[nodiscard]] Eigen::VectorXcd complex_eigenvalues(const Eigen::MatrixXcd& a);
