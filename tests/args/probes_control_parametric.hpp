@@ -1,6 +1,6 @@
 #pragma once
 // Probes and fuzz cases of the exact parametric stability interval (walters/control/
-// parametric_stability.hpp) and of the QZ kernel it uses (linalg::generalized_eigenvalues).
+// parametric_stability.hpp) and of the kernels it uses (linalg::generalized_eigenvalues, linalg::balance).
 #include "arg_probes.hpp"
 
 #include "walters/control/parametric_stability.hpp"
@@ -32,6 +32,7 @@ inline Table control_parametric_table() {
       {"walters::control::affine_stability_interval", si, {"A(p0) = A0 + p0 A1 must be finite"}, [=] { (void)ct::affine_stability_interval(a0, with(a1, 2, 0, -1e300), 1e300); }},
       {"walters::linalg::generalized_eigenvalues", "linalg::generalized_eigenvalues", {"B must have the order of A", "got 2x2"}, [=] { (void)la::generalized_eigenvalues(a0, MatrixXd::Identity(2, 2)); }},
       {"walters::linalg::generalized_eigenvalues", "linalg::generalized_eigenvalues", {"A must be finite", "got nan"}, [=] { (void)la::generalized_eigenvalues(with(a0, 0, 0, nan), a1); }},
+      {"walters::linalg::balance", "linalg::balance", {"A must be square", "got 2x3"}, [] { (void)la::balance(MatrixXd::Ones(2, 3)); }},
   };
   // Infinite ends and NaN frequencies of unbounded intervals are documented: pass them as 0.
   const auto finite_or_zero = [](double x) { return std::isfinite(x) ? x : 0.0; };
@@ -42,6 +43,7 @@ inline Table control_parametric_table() {
          out(finite_or_zero(r.lower)), out(finite_or_zero(r.upper)), out(finite_or_zero(r.lower_frequency)),
              out(finite_or_zero(r.upper_frequency));
          for (const auto& c : r.crossings) out(c.parameter), out(c.frequency); }, 40},
+      {"walters::linalg::balance", [=](Fuzz& f, Result& out) { const auto b = la::balance(f.m(a0)); out(b.A), out(b.scale); }},
       {"walters::linalg::generalized_eigenvalues", [=](Fuzz& f, Result& out) {
          const auto g = la::generalized_eigenvalues(f.m(a0), f.m(a1));
          out(g.alpha), out(g.beta); }},

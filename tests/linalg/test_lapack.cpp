@@ -158,6 +158,18 @@ BOOST_AUTO_TEST_CASE(generalized_eigenvalues_of_a_pencil) {
                              "B must have the order of A", "2x2");
 }
 
+BOOST_AUTO_TEST_CASE(balance_is_an_exact_diagonal_similarity) {
+  // D^-1 A D with D = diag(scale), powers of 2: reproduced exactly; a badly scaled similarity
+  // of a well-scaled matrix comes back to comparable row and column norms.
+  const MatrixXd a0 = (MatrixXd(3, 3) << 1, 2, 0, -1, 3, 1, 0.5, 0, 1).finished();
+  const Eigen::Vector3d t(1e-6, 1.0, 1e6);
+  const MatrixXd a = t.asDiagonal() * a0 * t.cwiseInverse().asDiagonal();
+  const auto b = la::balance(a);
+  BOOST_TEST((b.scale.cwiseInverse().asDiagonal() * a * b.scale.asDiagonal() - b.A).norm() == 0.0);
+  for (Eigen::Index i = 0; i < 3; ++i) BOOST_TEST(std::exp2(std::round(std::log2(b.scale(i)))) == b.scale(i));
+  BOOST_TEST(b.A.cwiseAbs().maxCoeff() <= 100.0 * a0.cwiseAbs().maxCoeff());
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_names_the_function_the_argument_and_the_value) {
   MatrixXd bad = MatrixXd::Identity(2, 2);
   bad(1, 0) = nan;

@@ -96,22 +96,26 @@ StabilityInterval affine_stability_interval(const MatrixXd& a0, const MatrixXd& 
   StabilityInterval out;
   const double a1_norm = a1.stableNorm();
   if (a1_norm == 0.0) return out;
-  // A(p0 + scale tau) = m + tau n with ||n||_F = ||m||_F.
-  const double scale = m.stableNorm() / a1_norm;
-  const MatrixXd n = scale * a1;
+  // The answer does not depend on the state coordinates: work in those that balance A(p0)
+  // (D^-1 A D, D powers of 2), and with A(p0 + scale tau) = m + tau n, ||n||_F = ||m||_F.
+  const linalg::Balanced bal = linalg::balance(m);
+  const MatrixXd& m_bal = bal.A;
+  const MatrixXd a1_bal = bal.scale.cwiseInverse().asDiagonal() * a1 * bal.scale.asDiagonal();
+  const double scale = m_bal.stableNorm() / a1_bal.stableNorm();
+  const MatrixXd n = scale * a1_bal;
   std::vector<double> tau;
-  real_roots(m, n, tau);                                       // through s = 0
-  real_roots(bialternate_unchecked(m), bialternate_unchecked(n), tau); // through +-j omega
+  real_roots(m_bal, n, tau);                                       // through s = 0
+  real_roots(bialternate_unchecked(m_bal), bialternate_unchecked(n), tau); // through +-j omega
   std::sort(tau.begin(), tau.end());
   std::vector<double> roots;
   for (double t : tau)
     if (roots.empty() || t - roots.back() > 1e-12 * std::max(1.0, std::abs(t))) roots.push_back(t);
-  const auto at = [&](double t) { return spectrum_at(m + t * n); };
+  const auto at = [&](double t) { return spectrum_at(m_bal + t * n); };
   const auto parameter = [&](double t) { return p0 + scale * t; };
 
   for (double t : roots) {
     // The eigenvalue closest to the axis (away from p0 it need not be the rightmost one).
-    const MatrixXd a = m + t * n;
+    const MatrixXd a = m_bal + t * n;
     const Eigen::VectorXcd ev = linalg::eigenvalues(a);
     Index k = 0;
     ev.real().cwiseAbs().minCoeff(&k);

@@ -91,6 +91,16 @@ GeneralizedEigenvalues generalized_eigenvalues(const Eigen::MatrixXd& a, const E
   return out;
 }
 
+Balanced balance(const Eigen::MatrixXd& a) {
+  require_square("linalg::balance", "A", a);
+  Balanced out{a, Eigen::VectorXd(a.rows())};
+  const lapack_int n = as_int(a.rows());
+  lapack_int ilo = 0, ihi = 0;
+  const lapack_int info = LAPACKE_dgebal(LAPACK_COL_MAJOR, 'S', n, out.A.data(), n, &ilo, &ihi, out.scale.data());
+  check_info("dgebal", info, "unexpected positive info");
+  return out;
+}
+
 Eigen::VectorXcd complex_eigenvalues(const Eigen::MatrixXcd& a) {
   require_square("linalg::complex_eigenvalues", "A", a);
   Eigen::MatrixXcd w = a;

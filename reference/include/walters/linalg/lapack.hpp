@@ -12,6 +12,7 @@
 /// | eigenvalues(), eigen_decomposition() | `dgeev` (balanced Hessenberg QR) |
 /// | complex_eigenvalues() | `zgeev` |
 /// | generalized_eigenvalues() | `dggev` (QZ) |
+/// | balance() | `dgebal` (scaling only) |
 /// | symmetric_eigenvalues() | `dsyevd` |
 /// | singular_values(), complex_singular_values(), thin_svd() | `dgesdd` / `zgesdd` |
 /// | hessenberg() | `dgehrd` + `dorghr` |
@@ -66,6 +67,17 @@ struct GeneralizedEigenvalues {
 /// \f$\alpha_i = \beta_i = 0\f$ pairs. \throws walters::domain_error, lapack_error.
 [[nodiscard]] GeneralizedEigenvalues generalized_eigenvalues(const Eigen::MatrixXd& a,
                                                              const Eigen::MatrixXd& b);
+
+/// A diagonal similarity \f$\tilde A = D^{-1}AD\f$ that makes the norms of each row and column
+/// comparable (\f$D\f$ powers of 2, exact in floating point).
+struct Balanced {
+  Eigen::MatrixXd A;     ///< \f$\tilde A = D^{-1}AD\f$.
+  Eigen::VectorXd scale; ///< The diagonal of \f$D\f$.
+};
+
+/// Balancing by scaling only (`dgebal`, `job = 'S'`: no permutation), as `dgeev` does before its
+/// QR iteration. \throws walters::domain_error, lapack_error.
+[[nodiscard]] Balanced balance(const Eigen::MatrixXd& a);
 
 /// Eigenvalues of a complex square matrix. \throws walters::domain_error, lapack_error.
 [[nodiscard]] Eigen::VectorXcd complex_eigenvalues(const Eigen::MatrixXcd& a);
