@@ -41,7 +41,7 @@ inline Table control_parametric_table() {
       {"walters::control::affine_stability_interval", [=](Fuzz& f, Result& out) {
          const auto r = ct::affine_stability_interval(f.m(a0), f.m(a1), f.d(1.0));
          out(finite_or_zero(r.lower)), out(finite_or_zero(r.upper)), out(finite_or_zero(r.lower_frequency)),
-             out(finite_or_zero(r.upper_frequency));
+             out(finite_or_zero(r.upper_frequency)), out(finite_or_zero(r.resolved_lower)), out(finite_or_zero(r.resolved_upper));
          for (const auto& c : r.crossings) out(c.parameter), out(c.frequency); }, 40},
       {"walters::linalg::balance", [=](Fuzz& f, Result& out) { const auto b = la::balance(f.m(a0)); out(b.A), out(b.scale); }},
       {"walters::linalg::generalized_eigenvalues", [=](Fuzz& f, Result& out) {

@@ -17,11 +17,12 @@ using Eigen::MatrixXd;
 
 constexpr const char* ref = "Section 6.2 stability interval";
 
-// A root is confirmed when an eigenvalue of A(p) lies within this multiple of ||A(p)||_F of the axis.
-constexpr double axis_tolerance = 1e-8;
 // Pencil eigenvalues whose imaginary part is at most this multiple of max(1, |Re|) count as real
 // (a real double root splits into a close complex pair); extra candidates cost only a check.
 constexpr double real_tolerance = 1e-6;
+// Beyond |tau| = resolution (tau: the parameter step in units of ||A(p0)||_F / ||A1||_F), A(p0)
+// holds fewer than 8 significant digits of A(p): roots farther out are not used.
+constexpr double resolution = 1e8;
 
 Index pair_index(Index p, Index q) { return p * (p - 1) / 2 + q; }
 
@@ -52,22 +53,9 @@ void real_roots(const MatrixXd& m, const MatrixXd& n, std::vector<double>& out) 
   for (Index i = 0; i < g.beta.size(); ++i) {
     if (!(g.beta(i) > 0.0)) continue; // infinite (or indeterminate) eigenvalue
     const double re = g.alpha(i).real() / g.beta(i), im = g.alpha(i).imag() / g.beta(i);
-    if (std::isfinite(re) && std::isfinite(im) && std::abs(im) <= real_tolerance * std::max(1.0, std::abs(re)))
+    if (std::isfinite(re) && std::abs(re) <= resolution && std::abs(im) <= real_tolerance * std::max(1.0, std::abs(re)))
       out.push_back(re);
   }
-}
-
-struct Spectrum {
-  double abscissa;  // max Re lambda
-  double frequency; // |Im| of the eigenvalue attaining it
-  double tolerance; // axis_tolerance ||A||_F
-};
-
-Spectrum spectrum_at(const MatrixXd& a) {
-  const Eigen::VectorXcd ev = linalg::eigenvalues(a);
-  Index at = 0;
-  const double abscissa = ev.real().maxCoeff(&at);
-  return {abscissa, std::abs(ev(at).imag()), axis_tolerance * a.norm()};
 }
 
 } // namespace
@@ -87,11 +75,11 @@ StabilityInterval affine_stability_interval(const MatrixXd& a0, const MatrixXd& 
   const MatrixXd m = a0 + p0 * a1;
   detail::require_finite_result(ref, "A(p0) = A0 + p0 A1", m);
   {
-    const Spectrum s = spectrum_at(m);
-    if (!(s.abscissa < 0.0))
+    const double abscissa = linalg::eigenvalues(m).real().maxCoeff();
+    if (!(abscissa < 0.0))
       throw unstable_system_error(ref, "system not stable at the design point",
                                   "A0 + p0 A1 must be Hurwitz at p0 = " + format_value(p0) +
-                                      ", got an eigenvalue with real part " + format_value(s.abscissa));
+                                      ", got an eigenvalue with real part " + format_value(abscissa));
   }
   StabilityInterval out;
   const double a1_norm = a1.stableNorm();
@@ -103,6 +91,8 @@ StabilityInterval affine_stability_interval(const MatrixXd& a0, const MatrixXd& 
   const MatrixXd a1_bal = bal.scale.cwiseInverse().asDiagonal() * a1 * bal.scale.asDiagonal();
   const double scale = m_bal.stableNorm() / a1_bal.stableNorm();
   const MatrixXd n = scale * a1_bal;
+  out.resolved_lower = p0 - resolution * scale;
+  out.resolved_upper = p0 + resolution * scale;
   std::vector<double> tau;
   real_roots(m_bal, n, tau);                                       // through s = 0
   real_roots(bialternate_unchecked(m_bal), bialternate_unchecked(n), tau); // through +-j omega
@@ -110,46 +100,47 @@ StabilityInterval affine_stability_interval(const MatrixXd& a0, const MatrixXd& 
   std::vector<double> roots;
   for (double t : tau)
     if (roots.empty() || t - roots.back() > 1e-12 * std::max(1.0, std::abs(t))) roots.push_back(t);
-  const auto at = [&](double t) { return spectrum_at(m_bal + t * n); };
+  const auto matrix = [&](double t) { return MatrixXd(m_bal + t * n); };
   const auto parameter = [&](double t) { return p0 + scale * t; };
-
-  for (double t : roots) {
-    // The eigenvalue closest to the axis (away from p0 it need not be the rightmost one).
-    const MatrixXd a = m_bal + t * n;
-    const Eigen::VectorXcd ev = linalg::eigenvalues(a);
-    Index k = 0;
-    ev.real().cwiseAbs().minCoeff(&k);
-    if (std::abs(ev(k).real()) <= axis_tolerance * a.norm()) out.crossings.push_back({parameter(t), std::abs(ev(k).imag())});
+  // Between consecutive roots the number of eigenvalues with Re > 0 is constant: count it at one
+  // point of each segment (the midpoints; beyond the outer roots, one unit of tau further).
+  const std::size_t k = roots.size();
+  std::vector<Index> unstable(k + 1);
+  std::size_t home = k; // the segment of p0 (tau = 0)
+  for (std::size_t i = 0; i <= k; ++i) {
+    const double t = k == 0 ? 0.0
+                     : i == 0 ? std::max(roots[0] - std::max(1.0, std::abs(roots[0])), -resolution)
+                     : i == k ? std::min(roots[k - 1] + std::max(1.0, std::abs(roots[k - 1])), resolution)
+                              : 0.5 * (roots[i - 1] + roots[i]);
+    unstable[i] = (linalg::eigenvalues(matrix(t)).real().array() > 0.0).count();
+    if (home == k && (i == k || roots[i] > 0.0)) home = i;
   }
-
-  // Stability must be constant between consecutive roots: A(p) unstable at t_bad but Hurwitz at
-  // t_good on the same side means a root the pencils did not resolve.
-  const auto missed = [&](double t_bad, double t_good) {
+  if (unstable[home] != 0)
     throw convergence_error(ref, "roots and sampled stability disagree",
-                            "A(p) is not Hurwitz at p = " + format_value(parameter(t_bad)) + " but is at p = " +
-                                format_value(parameter(t_good)) + " with no real root of the pencils between them");
+                            "A(p) is Hurwitz at p0 = " + format_value(p0) + " but has " + std::to_string(unstable[home]) +
+                                " eigenvalues with Re > 0 at a point between p0 and the nearest real roots of the pencils");
+  // A root across which the count changes is an axis crossing; the eigenvalue closest to the axis
+  // there gives its frequency.
+  const auto frequency = [&](double t) {
+    const Eigen::VectorXcd ev = linalg::eigenvalues(matrix(t));
+    Index at = 0;
+    ev.real().cwiseAbs().minCoeff(&at);
+    return std::abs(ev(at).imag());
   };
-  // Walk from p0 outwards in one direction (+1 or -1) until A(p) reaches the axis.
-  const auto walk = [&](int dir, double& end, double& frequency) {
-    std::vector<double> side;
-    for (double t : roots)
-      if (dir * t > 0.0) side.push_back(t);
-    if (dir < 0) std::reverse(side.begin(), side.end());
-    for (std::size_t i = 0; i < side.size(); ++i) {
-      const double t = side[i];
-      const Spectrum s = at(t);
-      if (s.abscissa > s.tolerance) missed(t, 0.5 * (i > 0 ? t + side[i - 1] : t));
-      if (s.abscissa >= -s.tolerance) {
-        end = parameter(t);
-        frequency = s.frequency;
-        return;
-      }
-      const double beyond = i + 1 < side.size() ? 0.5 * (t + side[i + 1]) : t + dir * std::max(1.0, std::abs(t));
-      if (!(at(beyond).abscissa < 0.0)) missed(beyond, t);
+  for (std::size_t i = 0; i < k; ++i)
+    if (unstable[i] != unstable[i + 1]) out.crossings.push_back({parameter(roots[i]), frequency(roots[i])});
+  for (std::size_t i = home; i < k; ++i)
+    if (unstable[i + 1] != 0) {
+      out.upper = parameter(roots[i]);
+      out.upper_frequency = frequency(roots[i]);
+      break;
     }
-  };
-  walk(+1, out.upper, out.upper_frequency);
-  walk(-1, out.lower, out.lower_frequency);
+  for (std::size_t i = home; i > 0; --i)
+    if (unstable[i - 1] != 0) {
+      out.lower = parameter(roots[i - 1]);
+      out.lower_frequency = frequency(roots[i - 1]);
+      break;
+    }
   return out;
 }
 

@@ -45,8 +45,13 @@ struct StabilityInterval {
   double lower_frequency = std::numeric_limits<double>::quiet_NaN();
   /// \f$\omega\f$ of the eigenvalue on the axis at `upper` (NaN when unbounded).
   double upper_frequency = std::numeric_limits<double>::quiet_NaN();
-  /// Every real \f$p\f$ (ascending) at which an eigenvalue of \f$A(p)\f$ lies on the axis,
-  /// inside and outside the interval.
+  /// The range of \f$p\f$ analysed, \f$p_0 \pm 10^8\|A(p_0)\|_F/\|A_1\|_F\f$ (in the balancing
+  /// coordinates): farther out \f$A(p_0)\f$ holds fewer than 8 significant digits of \f$A(p)\f$. An
+  /// infinite end means no crossing inside this range.
+  double resolved_lower = -std::numeric_limits<double>::infinity();
+  double resolved_upper = std::numeric_limits<double>::infinity(); ///< see `resolved_lower`
+  /// Every real \f$p\f$ (ascending), inside and outside the interval, at which eigenvalues of
+  /// \f$A(p)\f$ cross the axis (the number in the right half-plane changes).
   std::vector<AxisCrossing> crossings;
 };
 
@@ -66,19 +71,22 @@ struct StabilityInterval {
 
 /// The connected interval of \f$p\f$ around `p0` on which \f$A_0 + pA_1\f$ is Hurwitz, from
 /// the real roots of \f$\det(A_0 + pA_1) = 0\f$ and \f$\det(2A_0\odot I + p\,2A_1\odot I) = 0\f$
-/// (`dggev`, see the file description). Each root is confirmed by the eigenvalues of
-/// \f$A(p)\f$ there (one within \f$\sqrt\varepsilon\,\|A(p)\|_F\f$ of the axis) and the
-/// stability between roots by \f$A(p)\f$ at the midpoints; a root the pencils miss would show as
-/// a disagreement, which throws. The roots are as accurate as the pencils' eigenvalues (about
-/// \f$\varepsilon\f$ times their condition numbers, relative).
+/// (`dggev`, see the file description), computed in the coordinates that balance \f$A(p_0)\f$.
+/// Between consecutive roots the number of eigenvalues with \f$\operatorname{Re}\lambda > 0\f$
+/// is constant; it is counted once per segment, and a root across which it changes is an axis
+/// crossing. The interval ends at the nearest roots on either side beyond which the count is not
+/// zero (a tangency with the axis that leaves both sides stable is not an end); roots beyond the
+/// resolved range (StabilityInterval::resolved_lower) are not used. The roots are as
+/// accurate as the pencils' eigenvalues (about \f$\varepsilon\f$ times their condition numbers).
 ///
 /// \param a0 \f$A_0\f$ (square, finite). \param a1 \f$A_1\f$ (the shape of \f$A_0\f$, finite;
 ///        zero gives \f$(-\infty, \infty)\f$).
 /// \param p0 the design point (finite, \f$A(p_0)\f$ Hurwitz).
 /// \return the interval, the frequencies at its ends and every axis crossing.
 /// \throws dimension_error, non_finite_error; walters::domain_error (p0 not finite);
-///         unstable_system_error (\f$A(p_0)\f$ not Hurwitz); convergence_error (the pencils'
-///         roots and the sampled stability disagree); linalg::lapack_error.
+///         unstable_system_error (\f$A(p_0)\f$ not Hurwitz); convergence_error (the count is not
+///         zero between \f$p_0\f$ and its nearest roots: a root the pencils missed);
+///         linalg::lapack_error.
 [[nodiscard]] StabilityInterval affine_stability_interval(const Eigen::MatrixXd& a0,
                                                           const Eigen::MatrixXd& a1, double p0);
 
