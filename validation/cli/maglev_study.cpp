@@ -9,6 +9,7 @@
 #include "walters/control/bryson.hpp"
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/lqr.hpp"
+#include "stable_intervals.hpp"
 #include "walters/maglev/control_mixing.hpp"
 #include "walters/maglev/maglev_state_space.hpp"
 
@@ -100,6 +101,7 @@ Schema maglev_schema() {
       {"K", "rad per state unit", "LQR gain, u = -K (x - trim)"},
       {"closed_loop_poles", "1/s", "eigenvalues of A - B K as [[re, im], ...]"},
       {"open_loop_poles", "1/s", "eigenvalues of A"},
+      {"designs", "Hz", "flexible model only: lqr and robust (the output-feedback H-infinity design robust over f in [0.75, 2.5] Hz, sensors z, theta, q, q + nu: controller (A, B, C, D), uncertainty_channel_hinf_norm), each with stable_f_interval_Hz, the exact interval of f around design.bending_frequency_hz on which the loop is stable at the case's trim, [lower, upper] (null = unbounded; 0 = stable down to f = 0)"},
       {"track_step", "ft, rad", "peak |z - z_T| and the final z, theta (and delta) of the linear closed-loop step"},
       {"control_mixing", "-", "surface angles per control angle (6 x 5, Section 5.1.3)"},
   };
@@ -195,6 +197,39 @@ Outcome run_maglev(const Case& c) {
   r["K"] = rows_json(lq.G);
   r["closed_loop_poles"] = complex_json(poles);
   r["open_loop_poles"] = complex_json(open);
+  if (flexible) {
+    // Exact intervals of f: at the case's trim the rates are affine in omega_B^2 (spring moment).
+    namespace rd = robust_designs;
+    const double w2 = p.bending_frequency * p.bending_frequency;
+    const Eigen::MatrixXd a1 = rd::maglev_stiffness_derivative(p, c.num("design.bending_frequency_hz"), surface);
+    const auto to_f = [two_pi](double a) { return a > 0.0 ? std::sqrt(a) / two_pi : 0.0; };
+    nlohmann::ordered_json designs;
+    const auto lqr_loop = [&](double a) { return Eigen::MatrixXd(lin.A + (a - w2) * a1 - lin.B * lq.G); };
+    designs["lqr"] = {{"stable_f_interval_Hz", walters::cli::stable_interval_json(lqr_loop, w2, 2.0 * w2, to_f)}};
+    try {
+      rd::Plant pl = rd::maglev_plant(p, c.num("design.bending_frequency_hz"), surface);
+      const auto plant = [&](double a) {
+        rd::Plant shifted = pl;
+        shifted.A += (a - w2) * a1;
+        return shifted;
+      };
+      Eigen::MatrixXd q, rw;
+      rd::maglev_weights(v, m, q, rw);
+      const double lo = std::pow(two_pi * rd::choices::f_range[0], 2), hi = std::pow(two_pi * rd::choices::f_range[1], 2);
+      const auto robust = rd::robust_design(plant(0.5 * (lo + hi)), a1, lo, hi, q, rw, rd::choices::maglev_track_intensity,
+                                            rd::choices::robust_target);
+      const Eigen::MatrixXd cz = Eigen::MatrixXd::Identity(1, n);
+      const auto loop = [&](double a) { return Eigen::MatrixXd(rd::closed(plant(a), cz, robust.design).A); };
+      designs["robust"] = {{"controller", {{"A", rows_json(robust.design.K.A)}, {"B", rows_json(robust.design.K.B)},
+                                           {"C", rows_json(robust.design.K.C)}, {"D", rows_json(robust.design.K.D)}}},
+                           {"sensors", {"z", "theta", "q", "q + nu"}},
+                           {"uncertainty_channel_hinf_norm", robust.delta_norm},
+                           {"stable_f_interval_Hz", walters::cli::stable_interval_json(loop, w2, 2.0 * w2, to_f)}};
+    } catch (const std::exception& e) { // no robust design for this vehicle: say why
+      designs["robust"] = {{"not_available", e.what()}};
+    }
+    r["designs"] = designs;
+  }
 
   // Track step, linear closed loop x' = A_cl x + G_zT z_T (deviation from trim), RK4.
   const Eigen::VectorXd gz = lin.G.col(0) * c.num("response.track_step_ft");

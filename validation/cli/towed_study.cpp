@@ -2,6 +2,7 @@
 // A, B, L of Eq. (3.75) -> LQR with Bryson maxima -> gains, poles, margins, gust response,
 // flexible-mode table).
 
+#include "stable_intervals.hpp"
 #include "study.hpp"
 #include "towed_case.hpp"
 
@@ -76,7 +77,7 @@ Schema towed_schema() {
       {"aerodynamics", "SI", "C_Lv, CLa_v_per_rad, C_Dv, D_v_N, ring slopes, control slope, dCm_dxi_per_rad"},
       {"derivatives", "SI", "dimensional stability and control derivatives (Section 5.2.1)"},
       {"short_period", "rad/s, N m", "rigid short-period eigenvalue and k = omega_d^2 B_A (the thesis's way of choosing k)"},
-      {"designs", "SI", "eta_only and eta_and_xi: K, closed_loop_poles, margins (return difference, per-channel gain and phase margins; null = infinite)"},
+      {"designs", "SI", "eta_only and eta_and_xi: K, closed_loop_poles, margins (return difference, per-channel gain and phase margins; null = infinite), stable_k_interval_N_m (exact interval of k around spring.k_N_m on which the loop is stable, [lower, upper], null = unbounded); robust: the output-feedback H-infinity design robust over k in [1000, 4000] N m (sensors theta, q, q + nu), its controller (A, B, C, D), uncertainty_channel_hinf_norm (< 1: stable over the range by small gain) and stable_k_interval_N_m"},
       {"flexible_mode_table", "rad/s, -, dB", "per k: frequency, damping ratio and gust peak of the flexible mode, open loop and both designs"},
   };
   s.cross_check = [](const Case& c) {
@@ -183,8 +184,34 @@ Outcome run_towed(const Case& c) {
     const ControlSet set = eta ? ControlSet::eta_only : ControlSet::eta_and_xi;
     const Eigen::MatrixXd Bu = eta ? Eigen::MatrixXd(Bfull.leftCols(1)) : Bfull;
     const auto m = walters::control::lqr_margins(s.A, Bu, dd->G, control_weight(t.maxima, set));
-    designs[eta ? "eta_only" : "eta_and_xi"] = {
-        {"K", rows_json(dd->G)}, {"closed_loop_poles", complex_json(dd->closed_loop_poles)}, {"margins", margins_json(m)}};
+    // A - B_u G at k: affine in k (the delta column of rows w, q, nu).
+    const auto loop = [&](double k) {
+      return Eigen::MatrixXd(towed_state_space(t.body, sf, a.d, k).A - (eta ? Eigen::MatrixXd(Bfull.leftCols(1)) : Bfull) * dd->G);
+    };
+    designs[eta ? "eta_only" : "eta_and_xi"] = {{"K", rows_json(dd->G)},
+                                                {"closed_loop_poles", complex_json(dd->closed_loop_poles)},
+                                                {"margins", margins_json(m)},
+                                                {"stable_k_interval_N_m", stable_interval_json(loop, t.k, 2.0 * t.k)}};
+  }
+  try {
+    // The output-feedback design robust over k in [1000, 4000] N m (small gain), with the
+    // Section 6.2 sensors theta, q, q + nu and their noise.
+    namespace rd = robust_designs;
+    const auto plant = [&](double k) { return rd::towed_plant(t.body, sf, a.d, k); };
+    Eigen::MatrixXd q, rw;
+    rd::towed_weights(q, rw);
+    const double lo = rd::choices::k_range[0], hi = rd::choices::k_range[1];
+    const auto robust = rd::robust_design(plant(0.5 * (lo + hi)), (plant(hi).A - plant(lo).A) / (hi - lo), lo, hi, q, rw,
+                                          rd::choices::towed_gust_intensity, rd::choices::robust_target);
+    const Eigen::MatrixXd cw = (Eigen::MatrixXd(1, 6) << 0, 1, 0, 0, 0, 0).finished();
+    const auto loop = [&](double k) { return Eigen::MatrixXd(rd::closed(plant(k), cw, robust.design).A); };
+    designs["robust"] = {{"controller", {{"A", rows_json(robust.design.K.A)}, {"B", rows_json(robust.design.K.B)},
+                                         {"C", rows_json(robust.design.K.C)}, {"D", rows_json(robust.design.K.D)}}},
+                         {"sensors", {"theta", "q", "q + nu"}},
+                         {"uncertainty_channel_hinf_norm", robust.delta_norm},
+                         {"stable_k_interval_N_m", stable_interval_json(loop, t.k, 2.0 * t.k)}};
+  } catch (const std::exception& e) { // no robust design for this vehicle: say why
+    designs["robust"] = {{"not_available", e.what()}};
   }
   r["designs"] = designs;
 

@@ -1,0 +1,49 @@
+#pragma once
+// Exact stable intervals of the uncertain parameter for result.json (towed: spring stiffness k,
+// maglev: bending frequency f): designs.<name>.stable_k_interval_N_m / stable_f_interval_Hz =
+// [lower, upper], null for an unbounded side (the convention of the margins). Method:
+// walters::control::affine_stability_interval (derivations/robust_control.md); the robust
+// design and the Section 6.2 sensor choices are those of validation/programs/robust_designs.hpp.
+
+#include "../programs/robust_designs.hpp"
+
+#include "walters/control/parametric_stability.hpp"
+#include "walters/control/synthesis_errors.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <functional>
+
+namespace walters::cli {
+
+/// [lower, upper] with null for an infinite end.
+inline nlohmann::ordered_json interval_json(double lower, double upper) {
+  const auto end = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+  return nlohmann::ordered_json::array({end(lower), end(upper)});
+}
+
+/// The stable interval of a closed loop whose matrix is affine in the parameter a: loop(a) at two
+/// values gives A0 + a A1 (exact when the plant is affine in a).
+inline walters::control::StabilityInterval loop_interval(const std::function<Eigen::MatrixXd(double)>& loop, double a_design,
+                                                         double a_other) {
+  const Eigen::MatrixXd m0 = loop(a_design), m1 = loop(a_other);
+  const Eigen::MatrixXd a1 = (m1 - m0) / (a_other - a_design);
+  return walters::control::affine_stability_interval(m0 - a_design * a1, a1, a_design);
+}
+
+/// interval_json() of loop_interval(), mapped by `to_physical` (identity by default); null when
+/// the loop is not stable at the design value.
+inline nlohmann::ordered_json stable_interval_json(const std::function<Eigen::MatrixXd(double)>& loop, double a_design,
+                                                   double a_other,
+                                                   const std::function<double(double)>& to_physical = [](double a) { return a; }) {
+  try {
+    const auto iv = loop_interval(loop, a_design, a_other);
+    const auto map = [&](double a) { return std::isfinite(a) ? to_physical(a) : a; };
+    return interval_json(map(iv.lower), map(iv.upper));
+  } catch (const walters::control::unstable_system_error&) {
+    return nullptr;
+  }
+}
+
+} // namespace walters::cli
