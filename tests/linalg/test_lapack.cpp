@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(generalized_eigenvalues_of_a_pencil) {
   const MatrixXd a = (MatrixXd(3, 3) << 2, 1, 0, -1, 3, 1, 0.5, 0, 1).finished();
   const MatrixXd b = (MatrixXd(3, 3) << 1, 0.2, 0, 0, 2, 0.1, 0, 0, 0.5).finished();
   const auto g = la::generalized_eigenvalues(a, b);
-  const Eigen::VectorXcd want = la::eigenvalues(b.inverse() * a);
+  const Eigen::VectorXcd want = la::eigenvalues(b.triangularView<Eigen::Upper>().solve(a)); // B upper triangular
   for (Eigen::Index i = 0; i < 3; ++i) {
     const std::complex<double> l = g.alpha(i) / g.beta(i);
     double best = 1e300;
