@@ -5,12 +5,12 @@
 // spring stiffness k (towed) or bending frequency f (maglev), and ISO 2631-1 W_k ride comfort.
 //
 // Every design input the thesis does not state (sensors, noise intensities, LTR parameter,
-// H-infinity backoff, track roughness) is chosen in the `choices` namespace of robust_designs.hpp and justified
+// H-infinity backoff, track roughness) is chosen in the `choices` namespace below and justified
 // in derivations/robust_control.md; the ledger is validation/ledger/robust_control.tsv.
 
 #include "audit.hpp"
 #include "maglev_inputs.hpp"
-#include "robust_designs.hpp"
+#include "section_6_2_designs.hpp"
 #include "towed_inputs.hpp"
 
 #include "walters/control/bryson.hpp"
@@ -35,7 +35,12 @@
 #include <vector>
 
 namespace {
-using namespace robust_designs;
+namespace ctl = walters::control;
+namespace mg = walters::maglev;
+namespace tw = walters::towed;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using namespace section_6_2;
 
 std::string fmt(double v, int digits = 3) { return walters::audit::format_number(v, digits); }
 
@@ -75,10 +80,10 @@ int main(int argc, char** argv) {
   const auto in = towed_inputs::read();
   const auto aero = tw::stability_derivatives(in.geometry, in.flight, towed_inputs::dCm_dxi());
   const tw::SteadyFlight sf{in.flight.u0, in.flight.L_v, aero.D_v};
-  const auto towed_plant = [&](double k) { return robust_designs::towed_plant(in.body, sf, aero.d, k); };
-  MatrixXd tq, tr;
-  towed_weights(tq, tr);
+  const auto towed_plant = [&](double k) { return section_6_2::towed_plant(in.body, sf, aero.d, k); };
   const tw::BrysonMaxima bm = tw::nominal_bryson_maxima();
+  MatrixXd tq, tr;
+  section_6_2::towed_weights(tq, tr);
   const Plant tp = towed_plant(choices::k_design);
   const MatrixXd cw = (MatrixXd(1, 6) << 0, 1, 0, 0, 0, 0).finished();
   double t_gamma = 0.0;
@@ -255,8 +260,8 @@ int main(int argc, char** argv) {
 
   // ================================================================================ maglev
   const auto setup = maglev_inputs::load();
-  const auto maglev_plant = [&](double f_hz, bool surface) { return robust_designs::maglev_plant(setup.p, f_hz, surface); };
-  const auto maglev_weights = [&](Eigen::Index m, MatrixXd& q, MatrixXd& r) { robust_designs::maglev_weights(setup.v, m, q, r); };
+  const auto maglev_plant = [&](double f_hz, bool surface) { return section_6_2::maglev_plant(setup.p, f_hz, surface); };
+  const auto maglev_weights = [&](Eigen::Index m, MatrixXd& q, MatrixXd& r) { section_6_2::maglev_weights(setup.v, m, q, r); };
   const ctl::StateSpace wk = mg::iso2631_wk_filter();
   const MatrixXd cz = (MatrixXd(1, 6) << 1, 0, 0, 0, 0, 0).finished();
   const std::vector<double> f_grid = [] {

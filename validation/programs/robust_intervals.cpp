@@ -246,7 +246,7 @@ std::vector<Outcome> study(const Vehicle& v, RobustDesign& rd) {
   // The robust design, on the plant at the centre of the range of the affine parameter.
   const double a_lo = v.to_affine(v.range_lo), a_hi = v.to_affine(v.range_hi), a_c = 0.5 * (a_lo + a_hi);
   const MatrixXd a1 = (v.plant(a_hi).A - v.plant(a_lo).A) / (a_hi - a_lo);
-  rd = robust_design(v.plant(a_c), a1, a_lo, a_hi, v.q, v.r, v.w_intensity, choices::robust_target);
+  rd = robust_design(v.plant(a_c), a1, a_lo, a_hi, v.q, v.r, v.w_intensity, robust_choices::robust_target);
   ds.push_back(rd.design);
 
   std::vector<Outcome> out;
@@ -317,7 +317,7 @@ void report(walters::audit::Session& audit, const Vehicle& v, const std::vector<
   audit.finding("S6.2/" + v.key + "/robust/small-gain", rd.delta_norm < 1.0, rd.delta_norm, "walters::control::hinf_norm",
                 "robust design: ||T_zD_wD||inf = " + fmt(rd.delta_norm) + " (Bruinsma-Steinbuch) for the uncertainty channel " +
                     v.affine_name + " = " + fmt(rd.p_centre) + " + " + fmt(rd.p_half_width) + " Delta; performance weight beta = " +
-                    fmt(rd.beta, 3) + " (largest on the bisection with the norm <= " + fmt(choices::robust_target, 3) +
+                    fmt(rd.beta, 3) + " (largest on the bisection with the norm <= " + fmt(robust_choices::robust_target, 3) +
                     "), H-infinity gamma " + fmt(rd.design.gamma) + ", " + std::to_string(rd.syntheses) +
                     " syntheses. Guaranteed for |Delta| < 1/norm: " + v.affine_name + " in (" +
                     fmt(rd.p_centre - rd.p_half_width / rd.delta_norm) + ", " + fmt(rd.p_centre + rd.p_half_width / rd.delta_norm) + ")",
@@ -351,7 +351,7 @@ int main(int argc, char** argv) {
   towed.to_affine = [](double k) { return k; };
   towed.from_affine = [](double k) { return k; };
   towed.design_point = choices::k_design;
-  towed.range_lo = choices::k_range[0], towed.range_hi = choices::k_range[1];
+  towed.range_lo = robust_choices::k_range[0], towed.range_hi = robust_choices::k_range[1];
   towed.sample_lo = 10.0, towed.sample_hi = 30000.0, towed.samples = 6000;
   towed_weights(towed.q, towed.r);
   towed.cz = (MatrixXd(1, 6) << 0, 1, 0, 0, 0, 0).finished(); // w per unit w_F
@@ -384,7 +384,7 @@ int main(int argc, char** argv) {
   maglev.to_affine = [](double f) { return std::pow(two_pi * f, 2); };
   maglev.from_affine = [](double w2) { return w2 > 0.0 ? std::sqrt(w2) / two_pi : 0.0; };
   maglev.design_point = choices::f_design;
-  maglev.range_lo = choices::f_range[0], maglev.range_hi = choices::f_range[1];
+  maglev.range_lo = robust_choices::f_range[0], maglev.range_hi = robust_choices::f_range[1];
   maglev.sample_lo = 0.05, maglev.sample_hi = 10.0, maglev.samples = 2000;
   maglev_weights(setup.v, 3, maglev.q, maglev.r);
   maglev.cz = (MatrixXd(1, 6) << 1, 0, 0, 0, 0, 0).finished(); // z per unit z_T
