@@ -188,6 +188,49 @@ int main(int argc, char** argv) {
                                  fmt(l2) + " ft",
             moment_candidates);
   }
+  // Reading search over the intermediates of the simulation model, the ten rows together: the
+  // dynamic pressure, k = q S_w C_La alpha, each surface's force share (k/4 or k/2), its pitch
+  // part (force x l_w) and roll part (k/2 x l_wr), as a hand calculation writes them down.
+  {
+    using walters::audit::Q;
+    using walters::audit::Trace;
+    struct Shares {
+      int n;
+      double force, pitch, roll; // shares of k: the printed inverse mixing of Section 5.1.1
+    };
+    std::vector<Shares> shares;
+    std::vector<std::string> scopes, keys;
+    for (int n : {1, 2, 3, 4, 6}) {
+      const auto one = walters::maglev::lumped_surface_contribution({1.0, 1.0, 1.0, 1.0, 0.0, 1.0}, n, 2.0);
+      const auto roll = walters::maglev::lumped_surface_contribution({1.0, 1.0, 1.0, 0.0, 1.0, 1.0}, n, 2.0);
+      shares.push_back({n, one.force, one.moment, roll.moment}); // q = 1/2, k = 1 at these inputs
+      scopes.push_back("alpha_" + std::to_string(n));
+      keys.push_back("T5.2/a" + std::to_string(n) + "/sim/force");
+      keys.push_back("T5.2/a" + std::to_string(n) + "/sim/moment");
+    }
+    const walters::audit::TracedComputation computation = [&](Trace& t) {
+      const Q rho = t.input("rho", sim.density), u0 = t.input("u0", sim.speed), Sw = t.input("S_w", sim.area),
+              CLa = t.input("C_La", sim.lift_slope), al = t.input("alpha", alpha, std::nullopt, true),
+              lw = t.input("l_w", sim.lever), lwr = t.input("l_wr", sim.roll_lever);
+      const Q q = t.node("q = rho u0^2/2", 0.5 * rho * u0 * u0, {rho, u0});
+      const Q k = t.node("k = q S_w C_La alpha", q * Sw * CLa * al, {q, Sw, CLa, al});
+      std::vector<Q> out;
+      for (std::size_t i = 0; i < shares.size(); ++i) {
+        const auto& s = shares[i];
+        const char* scope = scopes[i].c_str();
+        const Q F = t.node(std::abs(s.force) == 0.25 ? "force k/4" : "force k/2", k * s.force, {k}, std::nullopt, scope);
+        const Q Mp = t.node("pitch part", (s.pitch / s.force) * F * lw, {F, lw}, std::nullopt, scope);
+        const Q Fr = t.node("roll-share force k/2", k * s.roll, {k}, std::nullopt, scope);
+        const Q Mr = t.node("roll part", Fr * lwr, {Fr, lwr}, std::nullopt, scope);
+        out.push_back(F);
+        out.push_back(t.node("moment", Mp + Mr, {Mp, Mr}, std::nullopt, scope));
+      }
+      return out;
+    };
+    audit.trace_search(keys, computation);
+    audit.recall(keys, computation, 45, 52);
+  }
+
   // The conclusion of Section 5.1.1: the simulation's lumped aerodynamics are conservative,
   // i.e. they credit every surface with no more force and moment than it really gives.
   {

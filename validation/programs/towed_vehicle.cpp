@@ -231,6 +231,69 @@ int main(int argc, char** argv) {
     }
   }
 
+  // --- Reading search over the intermediates, the rows together ------------------------
+  // The Section 3.3.1 computation as a hand calculation writes it down: the printed geometry,
+  // 2A/pi and the ring slope of Eq. (3.59) for each ring, the dynamic pressure, the vehicle
+  // coefficients and every derivative; the thesis prints S, S_F, A, A_F, C_Lv and C_Dv.
+  {
+    using walters::audit::Q;
+    using walters::audit::Trace;
+    const auto& fl = in.flight;
+    const auto& g = in.geometry;
+    const double pi = std::numbers::pi;
+    auto print = [&](const char* key) { return audit.row(std::string("S5.2.1/") + key).printed; };
+    const walters::audit::TracedComputation computation = [&](Trace& t) {
+      const Q rho = t.input("rho", fl.rho), U0 = t.input("U0", fl.u0), Lv = t.input("L_v", fl.L_v),
+              CD0 = t.input("C_D0", fl.C_D0), R = t.input("R", g.R), c = t.input("c", g.c),
+              RF = t.input("R_F", g.R_F), cF = t.input("c_F", g.c_F), l = t.input("l", g.l),
+              lF = t.input("l_F", g.l_F), mm = t.input("m", m), BB = t.input("B", B);
+      const Q S = t.node("S", 2.0 * R * c, {R, c}, print("S"));
+      const Q SF = t.node("S_F", 2.0 * RF * cF, {RF, cF}, print("S_F"));
+      const Q A = t.node("A", 2.0 * R / c, {R, c}, print("A"));
+      const Q AF = t.node("A_F", 2.0 * RF / cF, {RF, cF}, print("A_F"));
+      const Q k = t.node("2A/pi", 2.0 * A / pi, {A}, std::nullopt, "aft ring");
+      const Q sa = t.node("C_La (3.59)", pi * pi * k / (1.0 + k), {k}, std::nullopt, "aft ring");
+      const Q kF = t.node("2A/pi", 2.0 * AF / pi, {AF}, std::nullopt, "fore ring");
+      const Q sf = t.node("C_La (3.59)", pi * pi * kF / (1.0 + kF), {kF}, std::nullopt, "fore ring");
+      const Q q = t.node("q = rho U0^2/2", 0.5 * rho * U0 * U0, {rho, U0});
+      const Q h = t.node("rho U0/2", 0.5 * rho * U0, {rho, U0});
+      const Q sF = t.node("S_F/S", SF / S, {SF, S});
+      const Q rF = t.node("l_F/l", lF / l, {lF, l});
+      const Q CL = t.node("C_Lv", Lv / (q * S), {Lv, q, S}, print("C_Lv"));
+      const Q CLa = t.node("CLa_v", sa + sF * sf, {sa, sF, sf});
+      const Q K = t.node("1/(pi A)", 1.0 / (pi * A), {A});
+      const Q CD = t.node("C_Dv", CD0 + K * CL * CL, {CD0, K, CL}, print("C_Dv"));
+      const Q dCD = t.node("dC_D/dalpha", 2.0 * K * CL * CLa, {K, CL, CLa});
+      const Q Dv = t.node("D_v", q * S * CD, {q, S, CD});
+      const Q cs = t.node("dC_L/deta", 2.0 * pi * AF / (2.0 + AF), {AF});
+      const Q hS = t.node("rho U0 S/2", h * S, {h, S});
+      const Q hSl = t.node("rho U0 S l/2", hS * l, {hS, l});
+      const Q hSll = t.node("rho U0 S l^2/2", hSl * l, {hSl, l});
+      const Q qSl = t.node("q S l", q * S * l, {q, S, l});
+      return std::vector<Q>{
+          SF, AF, S, A, CL, CLa, CD, Dv,
+          t.node("X_u/m", -2.0 * hS * CD / mm, {hS, CD, mm}),
+          t.node("X_w/m", hS * (CL - dCD) / mm, {hS, CL, dCD, mm}),
+          t.node("Z_u/m", -2.0 * hS * CL / mm, {hS, CL, mm}),
+          t.node("Z_w/m", -hS * (CLa + CD) / mm, {hS, CLa, CD, mm}),
+          t.node("Z_delta/m", q * S * sa / mm, {q, S, sa, mm}),
+          t.node("M_w/B", -hSl * (sa - rF * sF * sf) / BB, {hSl, sa, rF, sF, sf, BB}),
+          t.node("M_q/B", -hSll * (sa + rF * rF * sF * sf) / BB, {hSll, sa, rF, sF, sf, BB}),
+          t.node("M_delta/B", qSl * sa / BB, {qSl, sa, BB}),
+          t.node("M_nu/B", hSll * sa / BB, {hSll, sa, BB}),
+          t.node("M_Aw/B", -hSl * sa / BB, {hSl, sa, BB}),
+          t.node("M_Aq/B", -hSll * sa / BB, {hSll, sa, BB}),
+          t.node("M_Adelta/B", qSl * sa / BB, {qSl, sa, BB}),
+          t.node("M_Anu/B", hSll * sa / BB, {hSll, sa, BB}),
+          t.node("M_eta/B", qSl * rF * sF * cs / BB, {qSl, rF, sF, cs, BB})};
+    };
+    std::vector<std::string> keys;
+    for (const char* k : {"S_F", "A_F", "S", "A", "C_Lv", "CLa_v", "C_Dv", "D_v"}) keys.push_back(std::string("S5.2.1/") + k);
+    for (const auto& row : rows) keys.push_back(std::string("S5.2.1/") + row.key);
+    audit.trace_search(keys, computation, walters::audit::JointPolicy{"E-TOWED-RING-SLOPE-ROUNDED"});
+    audit.recall(keys, computation, 45, 20261);
+  }
+
   const double Mxi_B = a.d.M_xi / B;
   audit.unstated("S5.2.1/Mx_B", Mxi_B, f_der,
                  "dC_M/dxi is not stated; thin-aerofoil plain flap, E = 0.25: dC_M/dxi = -0.6495 /rad, "

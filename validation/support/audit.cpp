@@ -94,10 +94,23 @@ nlohmann::ordered_json to_json(const Record& r) {
                                                  ? nlohmann::ordered_json(nullptr)
                                                  : nlohmann::ordered_json(v.rejected_because)}});
   j["variants"] = variants;
-  if (r.search)
-    j["search"] = {{"tried", r.search->tried}, {"near", r.search->near}, {"hits", r.search->hits}};
-  else
+  if (r.search || r.search_trace.is_object()) {
+    // tried, near and hits count both catalogues; `intermediates` is the traced share.
+    std::size_t tried = r.search ? r.search->tried : 0, near = r.search ? r.search->near : 0,
+                hits = r.search ? r.search->hits : 0;
+    if (r.search_trace.is_object()) {
+      const auto& in = r.search_trace.at("intermediates");
+      tried += in.at("tried").get<std::size_t>();
+      near += in.at("near").get<std::size_t>();
+      hits += in.at("hits").get<std::size_t>();
+    }
+    j["search"] = {{"tried", tried}, {"near", near}, {"hits", hits}};
+    if (r.search_trace.is_object())
+      for (const auto& [k, v] : r.search_trace.items()) j["search"][k] = v;
+  } else {
     j["search"] = nullptr;
+  }
+  if (!r.trace.is_null()) j["trace"] = r.trace;
   return j;
 }
 
@@ -268,6 +281,132 @@ Record& Session::search(const std::string& key, const std::vector<SearchInput>& 
   return r;
 }
 
+void Session::trace_search(const std::vector<std::string>& keys, const TracedComputation& f,
+                           const std::optional<JointPolicy>& policy) {
+  std::vector<TracedRow> rows;
+  for (const auto& k : keys) {
+    Record& r = records_.at(k);
+    if (!r.row.printed || !r.tolerance) throw std::logic_error(k + ": trace_search() needs a compared row");
+    rows.push_back({k, *r.row.printed, *r.tolerance});
+  }
+  const TraceSearchResult res = search_trace(rows, f);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    Record& r = records_.at(keys[i]);
+    if (r.computed && std::abs(res.base[i] - *r.computed) > 1e-9 * std::max(1.0, std::abs(*r.computed)))
+      throw std::logic_error(keys[i] + ": the traced computation gives " + format_number(res.base[i], 10) +
+                             " at the unchanged reading, the row " + format_number(*r.computed, 10));
+    nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
+    for (int n : res.depends[i]) {
+      const auto& node = res.nodes[static_cast<std::size_t>(n)];
+      nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
+      for (int m : node.inputs) inputs.push_back(res.nodes[static_cast<std::size_t>(m)].label());
+      nodes.push_back({{"name", node.label()},
+                       {"value", node.value},
+                       {"inputs", inputs},
+                       {"printed", node.printed ? nlohmann::ordered_json(*node.printed) : nlohmann::ordered_json(nullptr)},
+                       {"stated_input", node.primary}});
+    }
+    r.trace = nodes;
+  }
+  // The joint readings, and the one accepted under the policy.
+  auto not_reproduced = [&](std::size_t i) { return records_.at(keys[i]).verdict == "not-reproduced"; };
+  std::vector<std::size_t> open_count(res.joint.size(), 0);
+  std::size_t best = 0;
+  for (std::size_t k = 0; k < res.joint.size(); ++k) {
+    for (std::size_t i : res.joint[k].rows) open_count[k] += not_reproduced(i) ? 1 : 0;
+    if (policy && open_count[k] >= policy->min_rows && res.joint[k].chance_decoy <= policy->max_chance)
+      best = std::max(best, open_count[k]);
+  }
+  std::vector<bool> accepted(res.joint.size(), false);
+  for (std::size_t k = 0; k < res.joint.size(); ++k)
+    accepted[k] = best > 0 && open_count[k] == best && res.joint[k].chance_decoy <= policy->max_chance;
+  auto joint_json = [&](std::size_t k) {
+    const auto& jr = res.joint[k];
+    nlohmann::ordered_json rk = nlohmann::ordered_json::array(), breaks = nlohmann::ordered_json::array();
+    for (std::size_t i : jr.rows) rk.push_back(keys[i]);
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (records_.at(keys[i]).verdict == "reproduced" &&
+          std::abs(jr.values[i] - printed_value(rows[i].printed)) > rows[i].tolerance)
+        breaks.push_back({{"key", keys[i]}, {"value", jr.values[i]}});
+    std::string why;
+    if (!accepted[k]) {
+      if (!policy) why = "no joint explanation is taken for these rows";
+      else if (open_count[k] < policy->min_rows) why = "reproduces " + std::to_string(open_count[k]) + " rows not otherwise reproduced (fewer than " + std::to_string(policy->min_rows) + ")";
+      else if (jr.chance_decoy > policy->max_chance) why = "decoy chance rate " + format_number(jr.chance_decoy, 2) + " above " + format_number(policy->max_chance, 2);
+      else why = "another joint reading reproduces more rows";
+    }
+    nlohmann::ordered_json kept = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (std::abs(jr.values[i] - printed_value(rows[i].printed)) <= rows[i].tolerance &&
+          std::find(jr.rows.begin(), jr.rows.end(), i) == jr.rows.end())
+        kept.push_back(keys[i]);
+    return nlohmann::ordered_json{{"label", jr.label},
+                                  {"same_as", jr.same_as},
+                                  {"slips", jr.slips},
+                                  {"rows", rk},
+                                  {"not_reproduced_rows", open_count[k]},
+                                  {"chance_decoy", jr.chance_decoy},
+                                  {"chance_independent", jr.chance_independent},
+                                  {"accepted", static_cast<bool>(accepted[k])},
+                                  {"rejected_because", why.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(why)},
+                                  {"also_within_tolerance", kept},
+                                  {"breaks", breaks}};
+  };
+  nlohmann::ordered_json set = nlohmann::ordered_json::array();
+  for (const auto& k : keys) set.push_back(k);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    Record& r = records_.at(keys[i]);
+    if (r.verdict == "reproduced") continue;
+    const auto& rs = res.rows[i];
+    nlohmann::ordered_json joint = nlohmann::ordered_json::array();
+    std::string accepted_label;
+    std::size_t accepted_k = 0;
+    for (std::size_t k = 0; k < res.joint.size(); ++k) {
+      if (std::find(res.joint[k].rows.begin(), res.joint[k].rows.end(), i) == res.joint[k].rows.end()) continue;
+      joint.push_back(joint_json(k));
+      if (accepted[k] && accepted_label.empty() && r.verdict == "not-reproduced") {
+        accepted_label = res.joint[k].label;
+        accepted_k = k;
+      }
+    }
+    r.search_trace = {{"intermediates", {{"tried", rs.tried}, {"near", rs.near}, {"hits", rs.hit_count}}},
+                      {"joint", {{"set", set}, {"readings", res.readings}, {"candidates", joint}}}};
+    SearchResult sr;
+    sr.tried = rs.tried;
+    sr.near = rs.near;
+    for (const auto& h : rs.hits) {
+      std::string why = h.label == accepted_label
+                            ? std::string("the accepted joint reading, listed as 'search (joint): ...'")
+                            : chance_statement(h, sr);
+      r.variants.push_back({std::string("search (intermediates): ") + (h.slips == 1 ? "1 slip: " : std::to_string(h.slips) + " slips: ") + h.label +
+                                (h.target != printed_value(*r.row.printed) ? " (compared with " + format_number(h.target, 8) + ")" : ""),
+                            h.value, true, why});
+    }
+    if (!accepted_label.empty()) {
+      const auto& jr = res.joint[accepted_k];
+      std::string rows_text;
+      for (std::size_t m : jr.rows) rows_text += (rows_text.empty() ? "" : ", ") + keys[m];
+      explain(keys[i], policy->erratum,
+              "search (joint): " + jr.label + " (reproduces " + std::to_string(jr.rows.size()) + " rows together: " + rows_text +
+                  "; decoy chance rate " + format_number(jr.chance_decoy, 2) + ")",
+              jr.values[i]);
+    }
+  }
+}
+
+void Session::recall(const std::vector<std::string>& keys, const TracedComputation& f, std::size_t per_class,
+                     std::uint64_t seed) {
+  std::vector<TracedRow> rows;
+  std::vector<std::size_t> reproduced;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const Record& r = records_.at(keys[i]);
+    if (!r.row.printed || !r.tolerance) throw std::logic_error(keys[i] + ": recall() needs a compared row");
+    rows.push_back({keys[i], *r.row.printed, *r.tolerance});
+    if (r.verdict == "reproduced") reproduced.push_back(i);
+  }
+  for (auto& t : recall_selftest(rows, reproduced, f, per_class, seed)) recall_.push_back(std::move(t));
+}
+
 void Session::impact(Impact entry) { impacts_.push_back(std::move(entry)); }
 
 Record& Session::claim(const std::string& key, bool holds, std::optional<double> computed,
@@ -414,6 +553,14 @@ int Session::finish() {
                      {"conclusion_changed", i.conclusion_changed}, {"note", i.note}});
     fs::create_directories(out_ / "records" / "impact");
     std::ofstream(out_ / "records" / "impact" / (program_ + ".json")) << imp.dump(2) << '\n';
+  }
+  if (!recall_.empty()) {
+    nlohmann::ordered_json rec = nlohmann::ordered_json::array();
+    for (const auto& t : recall_)
+      rec.push_back({{"class", t.cls}, {"row", t.row}, {"node", t.node}, {"printed", t.printed},
+                     {"recovered", t.recovered}, {"recovered_any", t.recovered_any}});
+    fs::create_directories(out_ / "records" / "recall");
+    std::ofstream(out_ / "records" / "recall" / (program_ + ".json")) << rec.dump(1) << '\n';
   }
   std::cout << program_ << ": " << out.size() << " records, " << problems << " problems\n";
   return problems == 0 ? 0 : 1;

@@ -8,6 +8,7 @@
 // docs/errata.md. The record fields are the audit.json contract (see docs/audit-format.md).
 
 #include "reading_search.hpp"
+#include "trace_search.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -78,6 +79,19 @@ struct Record {
   std::string note;
   std::vector<Variant> variants;
   std::optional<SearchSummary> search;
+  /// The traced search of the row (trace_search.hpp): `search.intermediates` and `search.joint`
+  /// of audit.json; null when the row was not searched over a trace.
+  nlohmann::ordered_json search_trace;
+  /// The nodes the row's value is computed from (audit.json `trace`); null when not traced.
+  nlohmann::ordered_json trace;
+};
+
+/// When a joint reading of a traced search is taken as the explanation of the rows it
+/// reproduces (docs/audit-format.md, "Joint readings").
+struct JointPolicy {
+  std::string erratum;     ///< the id given to the rows it explains
+  std::size_t min_rows{3}; ///< it reproduces at least this many not-reproduced rows
+  double max_chance{0.01}; ///< and its decoy chance rate is at most this
 };
 
 nlohmann::ordered_json to_json(const Record& record);
@@ -145,6 +159,22 @@ public:
                  const std::function<double(const std::vector<double>&)>& f,
                  const std::function<std::string(const SearchHit&, const SearchResult&)>& judge = {});
 
+  /// Runs the reading search over the intermediates of the traced computation `f` on the compared
+  /// rows `keys` (f returns their values in that order), the rows together: each row gets its
+  /// `trace`; a row not reproduced gets the per-row hits (rejected with the chance statement)
+  /// and the joint readings that include it. With `policy`, the joint reading that reproduces
+  /// the most not-reproduced rows (at least policy.min_rows) with a decoy chance rate at most
+  /// policy.max_chance is accepted for those rows, which become `erratum` policy.erratum.
+  /// Throws std::logic_error if f's unchanged values differ from the compared ones.
+  void trace_search(const std::vector<std::string>& keys, const TracedComputation& f,
+                    const std::optional<JointPolicy>& policy = std::nullopt);
+
+  /// The recall self-test (trace_search.hpp, recall_selftest) on the rows of `keys` whose
+  /// verdict is `reproduced`: `per_class` injections per class, seeded by `seed`; the trials are
+  /// written to <out>/records/recall/<program>.json by finish().
+  void recall(const std::vector<std::string>& keys, const TracedComputation& f, std::size_t per_class,
+              std::uint64_t seed);
+
   /// Records the effect of an erratum's correction downstream (collected into errata.json).
   void impact(Impact entry);
 
@@ -180,6 +210,7 @@ private:
   std::map<std::string, Record> records_;
   std::vector<Impact> impacts_;
   std::vector<std::string> figures_;
+  std::vector<RecallTrial> recall_;
 };
 
 /// The default reason a search hit is not taken as an explanation.

@@ -92,6 +92,98 @@ bool matching_accepted(const json& v) {
   return v.at("matches_printed").get<bool>() && (!v.contains("rejected_because") || v.at("rejected_because").is_null());
 }
 
+// The joint readings of the traced searches (search.joint of audit.json), one line per reading
+// that reproduces at least two rows the unchanged computation does not.
+std::string joint_readings_markdown(const json& all) {
+  std::ostringstream md;
+  std::map<std::string, json> seen; // label + rows -> candidate
+  std::vector<std::string> order;
+  for (const auto& r : all) {
+    if (!r.contains("search") || !r.at("search").is_object() || !r.at("search").contains("joint")) continue;
+    for (const auto& c : r.at("search").at("joint").at("candidates")) {
+      const std::string id = c.at("label").get<std::string>() + "|" + c.at("rows").dump();
+      if (seen.emplace(id, c).second) order.push_back(id);
+    }
+  }
+  if (order.empty()) return "";
+  md << "### Joint readings\n\n"
+     << "Readings of the traced search (validation/support/trace_search.hpp) that reproduce several rows the "
+        "unchanged computation does not. Chance rate: the readings expected to reproduce a decoy of the same rows "
+        "(every print moved by the same 2-20 tolerances); beside it the product of the per-row near-rates times "
+        "the readings, as if the rows were independent.\n\n"
+     << "| reading | slips | rows reproduced | chance (decoys) | chance (independent) | accepted |\n|---|---|---|---|---|---|\n";
+  for (const auto& id : order) {
+    const auto& c = seen.at(id);
+    std::string rows;
+    for (const auto& k : c.at("rows")) rows += (rows.empty() ? "" : ", ") + ("`" + k.get<std::string>() + "`");
+    std::ostringstream a, b;
+    a << std::setprecision(2) << c.at("chance_decoy").get<double>();
+    b << std::setprecision(2) << c.at("chance_independent").get<double>();
+    md << "| " << cell(c.at("label")) << " | " << c.at("slips").get<int>() << " | " << rows << " | " << a.str() << " | "
+       << b.str() << " | "
+       << (c.at("accepted").get<bool>() ? std::string("**yes**") : "no: " + cell(c.at("rejected_because"))) << " |\n";
+  }
+  md << "\n";
+  return md.str();
+}
+
+// The recall self-test: merges <out>/records/recall/*.json into <out>/search_recall.json (one
+// entry per class: injected, recovered) and checks the goal (at least six classes, 500
+// injections, 95 % recall in every class). Adds to `problems`.
+std::string recall_markdown(const fs::path& out, int& problems) {
+  std::map<std::string, std::pair<std::size_t, std::size_t>> by_class; // injected, recovered
+  std::map<std::string, std::size_t> any;
+  std::vector<std::string> order;
+  const fs::path dir = out / "records" / "recall";
+  if (!fs::exists(dir)) return ""; // no traced program ran (the verdict-rule fixtures)
+  {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      std::ifstream in(f);
+      for (const auto& t : json::parse(in)) {
+        const std::string c = t.at("class").get<std::string>();
+        if (!by_class.count(c)) order.push_back(c);
+        auto& e = by_class[c];
+        ++e.first;
+        e.second += t.at("recovered").get<bool>() ? 1 : 0;
+        any[c] += t.at("recovered_any").get<bool>() ? 1 : 0;
+      }
+    }
+  }
+  json j = json::array();
+  std::size_t total = 0;
+  std::ostringstream md;
+  md << "### Recall of the search\n\n"
+     << "Slips injected on purpose into one intermediate of a reproduced row, the row printed at the thesis's "
+        "precision under the slip, and the traced search run on that print: recovered when the search lists the "
+        "injected slip (the same node at the same value) among the readings that reproduce it. Goal: 95 % in every "
+        "class. Machine-readable: `search_recall.json`.\n\n"
+     << "| class | injected | recovered | recall | some one-slip reading reproduces it |\n|---|---|---|---|---|\n";
+  for (const auto& c : order) {
+    const auto [n, k] = by_class.at(c);
+    total += n;
+    j.push_back({{"class", c}, {"injected", n}, {"recovered", k}, {"recovered_any", any.at(c)}});
+    std::ostringstream pct;
+    pct << std::fixed << std::setprecision(1) << 100.0 * static_cast<double>(k) / static_cast<double>(n) << " %";
+    md << "| " << c << " | " << n << " | " << k << " | " << pct.str() << " | " << any.at(c) << " |\n";
+    if (static_cast<double>(k) < 0.95 * static_cast<double>(n)) {
+      std::cerr << "audit: FAIL recall of class '" << c << "': " << k << " of " << n << " below 95 %\n";
+      ++problems;
+    }
+  }
+  md << "\n" << total << " injections in " << order.size() << " classes.\n\n";
+  if (order.size() < 6 || total < 500) {
+    std::cerr << "audit: FAIL recall self-test: " << total << " injections in " << order.size()
+              << " classes (at least 500 in 6 required)\n";
+    ++problems;
+  }
+  std::ofstream(out / "search_recall.json") << j.dump(2) << '\n';
+  return md.str();
+}
+
 // The verdict rules R1-R5, errata.json and the errata graph. Adds to `problems`.
 ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::path& kinds_file,
                                const fs::path& out, int& problems) {
@@ -326,6 +418,8 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
        << " / " << two << " | " << chance.str() << " | " << cell(r.at("verdict")) << " |\n";
   }
   search_md << "\n" << searched << " rows searched, " << total_tried << " readings in all.\n\n";
+  search_md << joint_readings_markdown(all);
+  search_md << recall_markdown(out, problems);
   fs::create_directories(out / "figures");
   std::ofstream(out / "figures" / "errata.dot") << dot.str();
   std::ofstream(out / "errata.json") << ej.dump(2) << '\n';
