@@ -72,7 +72,12 @@ add_dependencies(audit walters_audit_runner ${audit_steps})
 add_test(NAME validation.clean COMMAND ${CMAKE_COMMAND} -E rm -rf "${check_dir}/records")
 set_tests_properties(validation.clean PROPERTIES LABELS validation FIXTURES_SETUP audit_clean)
 add_test(NAME validation.ledger COMMAND walters_audit_runner --out "${check_dir}")
-set_tests_properties(validation.ledger PROPERTIES LABELS validation FIXTURES_REQUIRED audit_records)
+set_tests_properties(validation.ledger PROPERTIES LABELS validation FIXTURES_REQUIRED audit_records
+                                                   FIXTURES_SETUP audit_summary)
+# The recall self-test of the reading search (docs/audit-format.md): the runner's search_recall.json.
+add_test(NAME validation.search_recall
+         COMMAND ${CMAKE_COMMAND} -DFILE=${check_dir}/search_recall.json -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_recall.cmake)
+set_tests_properties(validation.search_recall PROPERTIES LABELS validation FIXTURES_REQUIRED audit_summary)
 
 # Coverage of the thesis: equations tagged with \thesiseq, tables and figures regenerated.
 add_executable(walters_coverage support/coverage.cpp)

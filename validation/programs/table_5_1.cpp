@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <string>
 
 namespace {
@@ -104,6 +105,24 @@ int main(int argc, char** argv) {
                    const double ar = pick(4, walters::aero::aspect_ratio(x[2], S, m));
                    return walters::aero::lift_curve_slope(ar, x[5]);
                  });
+    // Reading search over the intermediates of Eq. (3.1) as printed,
+    // m0 AR / (AR sqrt(1 + (m0/(pi AR))^2) + m0/pi), with the FVS area and aspect ratio rows.
+    const double mount = s.aspect_ratio * s.area / (s.span * s.span); // 2 for a half wing
+    const auto pS = audit.row("T5.1/FVS/S").printed, pAR = audit.row("T5.1/FVS/AR").printed;
+    const walters::audit::TracedComputation computation = [&s, mount, pS, pAR](walters::audit::Trace& t) {
+      using walters::audit::Q;
+      const Q cr = t.input("c_r", s.c_r), ct = t.input("c_t", s.c_t), b = t.input("s", s.span),
+              m0 = t.input("m0", walters::aero::thin_airfoil_slope);
+      const Q S = t.node("S", 0.5 * (cr + ct) * b, {cr, ct, b}, pS);
+      const Q AR = t.node("AR", mount * b * b / S, {b, S}, pAR);
+      const Q k = t.node("m0/pi", m0 / std::numbers::pi, {m0});
+      const Q r = t.node("m0/(pi AR)", k / AR, {k, AR});
+      const Q root = t.node("sqrt(1 + (m0/(pi AR))^2)", std::sqrt(1.0 + r * r), {r});
+      const Q den = t.node("AR sqrt(...) + m0/pi", AR * root + k, {AR, root, k});
+      return std::vector<Q>{S, AR, t.node("C_La", m0 * AR / den, {m0, AR, den})};
+    };
+    audit.trace_search({"T5.1/FVS/S", "T5.1/FVS/AR", key}, computation);
+    audit.recall({"T5.1/FVS/S", "T5.1/FVS/AR", key}, computation, 10, 51);
   }
 
   // Supplementary figure: Eq. (3.1) over AR with its two limits and the six surfaces.

@@ -241,16 +241,19 @@ int main(int argc, char** argv) {
     const auto& fl = in.flight;
     const auto& g = in.geometry;
     const double pi = std::numbers::pi;
-    auto print = [&](const char* key) { return audit.row(std::string("S5.2.1/") + key).printed; };
+    // The printed texts, looked up once (the computation runs for every reading).
+    const auto pS = audit.row("S5.2.1/S").printed, pSF = audit.row("S5.2.1/S_F").printed,
+               pA = audit.row("S5.2.1/A").printed, pAF = audit.row("S5.2.1/A_F").printed,
+               pCL = audit.row("S5.2.1/C_Lv").printed, pCD = audit.row("S5.2.1/C_Dv").printed;
     const walters::audit::TracedComputation computation = [&](Trace& t) {
       const Q rho = t.input("rho", fl.rho), U0 = t.input("U0", fl.u0), Lv = t.input("L_v", fl.L_v),
               CD0 = t.input("C_D0", fl.C_D0), R = t.input("R", g.R), c = t.input("c", g.c),
               RF = t.input("R_F", g.R_F), cF = t.input("c_F", g.c_F), l = t.input("l", g.l),
               lF = t.input("l_F", g.l_F), mm = t.input("m", m), BB = t.input("B", B);
-      const Q S = t.node("S", 2.0 * R * c, {R, c}, print("S"));
-      const Q SF = t.node("S_F", 2.0 * RF * cF, {RF, cF}, print("S_F"));
-      const Q A = t.node("A", 2.0 * R / c, {R, c}, print("A"));
-      const Q AF = t.node("A_F", 2.0 * RF / cF, {RF, cF}, print("A_F"));
+      const Q S = t.node("S", 2.0 * R * c, {R, c}, pS);
+      const Q SF = t.node("S_F", 2.0 * RF * cF, {RF, cF}, pSF);
+      const Q A = t.node("A", 2.0 * R / c, {R, c}, pA);
+      const Q AF = t.node("A_F", 2.0 * RF / cF, {RF, cF}, pAF);
       const Q k = t.node("2A/pi", 2.0 * A / pi, {A}, std::nullopt, "aft ring");
       const Q sa = t.node("C_La (3.59)", pi * pi * k / (1.0 + k), {k}, std::nullopt, "aft ring");
       const Q kF = t.node("2A/pi", 2.0 * AF / pi, {AF}, std::nullopt, "fore ring");
@@ -259,10 +262,10 @@ int main(int argc, char** argv) {
       const Q h = t.node("rho U0/2", 0.5 * rho * U0, {rho, U0});
       const Q sF = t.node("S_F/S", SF / S, {SF, S});
       const Q rF = t.node("l_F/l", lF / l, {lF, l});
-      const Q CL = t.node("C_Lv", Lv / (q * S), {Lv, q, S}, print("C_Lv"));
+      const Q CL = t.node("C_Lv", Lv / (q * S), {Lv, q, S}, pCL);
       const Q CLa = t.node("CLa_v", sa + sF * sf, {sa, sF, sf});
       const Q K = t.node("1/(pi A)", 1.0 / (pi * A), {A});
-      const Q CD = t.node("C_Dv", CD0 + K * CL * CL, {CD0, K, CL}, print("C_Dv"));
+      const Q CD = t.node("C_Dv", CD0 + K * CL * CL, {CD0, K, CL}, pCD);
       const Q dCD = t.node("dC_D/dalpha", 2.0 * K * CL * CLa, {K, CL, CLa});
       const Q Dv = t.node("D_v", q * S * CD, {q, S, CD});
       const Q cs = t.node("dC_L/deta", 2.0 * pi * AF / (2.0 + AF), {AF});

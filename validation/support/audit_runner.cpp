@@ -397,9 +397,10 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
   // The systematic reading search, row by row.
   search_md << "## Reading search\n\n"
      << "Every row searched with the catalogue of slips of `validation/support/reading_search.hpp` (alone "
-        "and in pairs): the readings tried, those that reproduce the print (one slip / two slips), the number "
-        "chance alone would give (a tenth of the readings within ten tolerances) and the verdict.\n\n"
-     << "| key | readings tried | hits (1 slip / 2 slips) | expected by chance | verdict |\n|---|---|---|---|---|\n";
+        "and in pairs) and, for traced rows, over their intermediates (`trace_search.hpp`): the readings tried (both "
+        "catalogues), those of the input catalogue that reproduce the print (one slip / two slips), those of the traced "
+        "search, the number chance alone would give (a tenth of the readings within ten tolerances) and the verdict.\n\n"
+     << "| key | readings tried | hits (1 slip / 2 slips) | hits over the trace | expected by chance | verdict |\n|---|---|---|---|---|---|\n";
   std::size_t searched = 0, total_tried = 0;
   for (const auto& r : all) {
     if (!r.contains("search") || !r.at("search").is_object()) continue;
@@ -414,8 +415,9 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     total_tried += se.at("tried").get<std::size_t>();
     std::ostringstream chance;
     chance << std::setprecision(3) << se.at("near").get<double>() / 10.0;
+    const std::string traced = se.contains("intermediates") ? std::to_string(se.at("intermediates").at("hits").get<std::size_t>()) : "—";
     search_md << "| `" << r.at("key").get<std::string>() << "` | " << se.at("tried").get<std::size_t>() << " | " << one
-       << " / " << two << " | " << chance.str() << " | " << cell(r.at("verdict")) << " |\n";
+       << " / " << two << " | " << traced << " | " << chance.str() << " | " << cell(r.at("verdict")) << " |\n";
   }
   search_md << "\n" << searched << " rows searched, " << total_tried << " readings in all.\n\n";
   search_md << joint_readings_markdown(all);

@@ -246,24 +246,6 @@ inline std::uint64_t hash_values(const std::vector<double>& v) {
   return h;
 }
 
-// The fraction of decoy offsets k (2-20 either side) at which `values` lie within tolerance of
-// every target of `set` moved by k of its own tolerances away from zero (k < 0: towards zero).
-inline double decoy_fraction(const std::vector<TracedRow>& rows, const std::vector<double>& targets,
-                             const std::vector<std::size_t>& set, const std::vector<double>& values) {
-  double lo = -20.0, hi = 20.0;
-  for (std::size_t i : set) {
-    const double v = values[i];
-    if (!std::isfinite(v)) return 0.0;
-    const double t = targets[i], tol = rows[i].tolerance;
-    const double u = (v - t) * (t < 0.0 ? -1.0 : 1.0) / tol; // deviation in tolerances
-    lo = std::max(lo, u - 1.0);
-    hi = std::min(hi, u + 1.0);
-    if (lo >= hi) return 0.0;
-  }
-  auto measure = [&](double a, double b) { return std::max(0.0, std::min(hi, b) - std::max(lo, a)); };
-  return (measure(-20.0, -2.0) + measure(2.0, 20.0)) / 36.0;
-}
-
 } // namespace trace_search_detail
 
 /// Records the trace of `f` (one run, unchanged), with the row nodes and their dependencies.
@@ -328,6 +310,25 @@ inline TraceSearchResult search_trace(const std::vector<TracedRow>& rows, const 
   std::unordered_map<std::uint64_t, char> seen;
   std::vector<std::vector<SearchHit>> all_hits(rows.size());
   std::vector<std::size_t> hit_rows;
+  // For the decoys: each reading's deviations, in tolerances, on the rows not reproduced
+  // unchanged, kept when at least two are within reach of a decoy (|u| <= 21).
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (!base_reproduced[i]) open.push_back(i);
+  std::vector<float> deviations; // open.size() per kept reading
+  auto keep_deviations = [&](const std::vector<double>& v) {
+    std::size_t within = 0;
+    for (std::size_t i : open) {
+      const double u = (v[i] - target[i]) * (target[i] < 0.0 ? -1.0 : 1.0) / rows[i].tolerance;
+      within += std::isfinite(u) && std::abs(u) <= 21.0 ? 1 : 0;
+    }
+    if (within < 2) return;
+    for (std::size_t i : open) {
+      const double u = (v[i] - target[i]) * (target[i] < 0.0 ? -1.0 : 1.0) / rows[i].tolerance;
+      deviations.push_back(std::isfinite(u) && std::abs(u) <= 1e6 ? static_cast<float>(u) : 1e6f);
+    }
+  };
+  keep_deviations(res.base);
   enumerate(t, f, mv, has_printed, false, false, [&](const Reading& r, const std::vector<double>& v) {
     const std::uint64_t h = hash_values(v);
     if (!seen.emplace(h, 1).second) {
@@ -336,6 +337,7 @@ inline TraceSearchResult search_trace(const std::vector<TracedRow>& rows, const 
       return true;
     }
     ++res.readings;
+    keep_deviations(v);
     hit_rows.clear();
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const double x = v[i];
@@ -377,22 +379,28 @@ inline TraceSearchResult search_trace(const std::vector<TracedRow>& rows, const 
     return a.rows.size() != b.rows.size() ? a.rows.size() > b.rows.size() : a.slips < b.slips;
   });
   if (joint.size() > max_joint) joint.resize(max_joint);
-  // Chance rates of the joint readings kept: one more pass for the decoys.
-  if (!joint.empty()) {
-    std::vector<double> decoy(joint.size(), 0.0);
-    seen.clear();
-    enumerate(t, f, mv, has_printed, true, false, [&](const Reading&, const std::vector<double>& v) {
-      if (!seen.emplace(hash_values(v), 1).second) return true;
-      for (std::size_t k = 0; k < joint.size(); ++k) decoy[k] += decoy_fraction(rows, target, joint[k].rows, v);
-      return true;
-    });
-    for (std::size_t k = 0; k < joint.size(); ++k) {
-      joint[k].chance_decoy = decoy[k];
-      double p = static_cast<double>(res.readings);
-      for (std::size_t i : joint[k].rows)
-        p *= res.rows[i].tried ? static_cast<double>(res.rows[i].near) / 10.0 / static_cast<double>(res.rows[i].tried) : 1.0;
-      joint[k].chance_independent = p;
+  // Chance rates of the joint readings kept.
+  for (auto& j : joint) {
+    std::vector<std::size_t> at; // positions of j.rows within `open`
+    for (std::size_t i : j.rows) at.push_back(static_cast<std::size_t>(std::find(open.begin(), open.end(), i) - open.begin()));
+    double sum = 0.0;
+    for (std::size_t k = 0; k + open.size() <= deviations.size(); k += open.size()) {
+      double lo = -20.0, hi = 20.0;
+      for (std::size_t p : at) {
+        const double u = deviations[k + p];
+        lo = std::max(lo, u - 1.0);
+        hi = std::min(hi, u + 1.0);
+        if (lo >= hi) break;
+      }
+      if (lo >= hi) continue;
+      auto measure = [&](double a, double b) { return std::max(0.0, std::min(hi, b) - std::max(lo, a)); };
+      sum += (measure(-20.0, -2.0) + measure(2.0, 20.0)) / 36.0;
     }
+    j.chance_decoy = sum;
+    double p = static_cast<double>(res.readings);
+    for (std::size_t i : j.rows)
+      p *= res.rows[i].tried ? static_cast<double>(res.rows[i].near) / 10.0 / static_cast<double>(res.rows[i].tried) : 1.0;
+    j.chance_independent = p;
   }
   res.joint = std::move(joint);
   return res;
