@@ -2,6 +2,7 @@
 # usage: cmake -DFILE=<out>/search_recall.json -P check_recall.cmake
 # Fails unless the file lists the six required classes, at least 500 injections in all, and at
 # least 95 % recovered in every class (docs/audit-format.md, "Recall of the search").
+cmake_minimum_required(VERSION 3.25)
 if(NOT EXISTS "${FILE}")
   message(FATAL_ERROR "${FILE} does not exist: the audit runner writes it from the traced programs' trials")
 endif()
