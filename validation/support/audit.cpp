@@ -371,13 +371,15 @@ void Session::trace_search(const std::vector<std::string>& keys, const TracedCom
     }
     r.search_trace = {{"intermediates", {{"tried", rs.tried}, {"near", rs.near}, {"hits", rs.hit_count}}},
                       {"joint", {{"set", set}, {"readings", res.readings}, {"candidates", joint}}}};
-    SearchResult sr;
-    sr.tried = rs.tried;
-    sr.near = rs.near;
     for (const auto& h : rs.hits) {
+      std::ostringstream chance;
+      chance << "a " << (h.slips == 1 ? "one" : "two") << "-slip reading of the traced search with no "
+             << "independent evidence: " << rs.hit_count << " of " << rs.tried << " readings reproduce the print, and "
+             << rs.near << " lie within ten tolerances, so about " << format_number(rs.chance(), 2)
+             << " hits are expected by chance alone";
       std::string why = h.label == accepted_label
                             ? std::string("the accepted joint reading, listed as 'search (joint): ...'")
-                            : chance_statement(h, sr);
+                            : chance.str();
       r.variants.push_back({std::string("search (intermediates): ") + (h.slips == 1 ? "1 slip: " : std::to_string(h.slips) + " slips: ") + h.label +
                                 (h.target != printed_value(*r.row.printed) ? " (compared with " + format_number(h.target, 8) + ")" : ""),
                             h.value, true, why});
