@@ -562,7 +562,7 @@ int main(int argc, char** argv) try {
         if (!v.at("matches_printed").get<bool>()) continue;
         const std::string label = v.at("label").get<std::string>();
         const bool rejected = v.contains("rejected_because") && v.at("rejected_because").is_string();
-        if (rejected && label.rfind("search: ", 0) == 0) continue; // summarised below
+        if (rejected && label.rfind("search", 0) == 0) continue; // "search: ...", "search (intermediates): ...": summarised below
         note += (note.empty() || note.back() == '.' ? " " : ". ") +
                 std::string(rejected ? "Reading that matches the print, rejected: " : "Reading that matches the print: ") +
                 label + " = " + cell(v.at("computed")) +
