@@ -100,6 +100,7 @@ BOOST_AUTO_TEST_CASE(the_recall_self_test_recovers_the_injected_slips) {
   BOOST_TEST(print_like(2.5841, "2.58") == "2.58");
   BOOST_TEST(print_like(3099.3, "3100") == "3100");
   BOOST_TEST(print_like(0.7067, ".70") == ".71");
+  BOOST_CHECK_THROW(recall_selftest({{"both", "5.2", 0.05}, {"aft", "2.58", 0.005}}, {5}, two_rings, 1, 1), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -450,6 +450,10 @@ inline std::string print_like(double v, const std::string& printed) {
 inline std::vector<RecallTrial> recall_selftest(const std::vector<TracedRow>& rows, const std::vector<std::size_t>& reproduced,
                                                 const TracedComputation& f, std::size_t per_class, std::uint64_t seed) {
   using namespace trace_search_detail;
+  for (std::size_t r : reproduced)
+    if (r >= rows.size())
+      throw std::invalid_argument("recall self-test: reproduced row index " + std::to_string(r) + " of " +
+                                  std::to_string(rows.size()) + " rows");
   std::vector<RecallTrial> out;
   Trace t;
   const TraceSearchResult rec = record_trace(t, f, rows.size());
