@@ -1,4 +1,5 @@
 #include "audit.hpp"
+#include "tsv.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -14,6 +15,9 @@
 
 #ifndef WALTERS_LEDGER_DIR
 #error "WALTERS_LEDGER_DIR must be defined by the build"
+#endif
+#ifndef WALTERS_CLAIMS_TSV
+#error "WALTERS_CLAIMS_TSV must be defined by the build"
 #endif
 
 namespace walters::audit {
@@ -111,7 +115,14 @@ nlohmann::ordered_json to_json(const Record& r) {
     j["search"] = nullptr;
   }
   if (!r.trace.is_null()) j["trace"] = r.trace;
+  j["tie"] = r.tie;
   j["basis"] = r.basis.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.basis);
+  if (r.quote_span)
+    j["quote_span"] = {{"start", r.quote_span->start},     {"words", r.quote_span->words},
+                       {"sha1", r.quote_span->sha1},       {"section", r.quote_span->section},
+                       {"paragraph", r.quote_span->paragraph}};
+  else
+    j["quote_span"] = nullptr;
   return j;
 }
 
@@ -153,6 +164,26 @@ std::vector<LedgerRow> read_ledger(const fs::path& folder) {
   return rows;
 }
 
+std::map<std::string, ClaimLocation> read_claim_locations(const fs::path& file) {
+  const data::Table t(file);
+  std::map<std::string, ClaimLocation> out;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const std::string key = t.text(i, "key"), basis = t.text(i, "basis");
+    const bool has_span = t.text(i, "start") != "-";
+    if (has_span == (basis != "-"))
+      throw std::runtime_error(file.string() + ": " + key + " needs either a quote span or a basis, not " +
+                               (has_span ? "both" : "neither"));
+    ClaimLocation loc;
+    if (has_span)
+      loc.span = QuoteSpan{std::stol(t.text(i, "start")), std::stol(t.text(i, "words")), t.text(i, "sha1"),
+                           t.text(i, "section"), std::stol(t.text(i, "paragraph"))};
+    else
+      loc.basis = basis;
+    if (!out.emplace(key, loc).second) throw std::runtime_error(file.string() + ": " + key + " listed twice");
+  }
+  return out;
+}
+
 std::vector<std::string> read_erratum_ids(const fs::path& errata_md) {
   std::ifstream in(errata_md);
   if (!in) throw std::runtime_error("cannot read " + errata_md.string());
@@ -189,16 +220,18 @@ double half_unit_tolerance(const std::string& text) { return search_detail::half
 
 Session::Session(std::string program, int argc, char** argv)
     : program_(std::move(program)), out_(WALTERS_DEFAULT_AUDIT_DIR), errata_(WALTERS_ERRATA_MD) {
-  fs::path ledger = WALTERS_LEDGER_DIR;
+  fs::path ledger = WALTERS_LEDGER_DIR, claims = WALTERS_CLAIMS_TSV;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--ledger") ledger = argv[i + 1];
+    else if (flag == "--claims") claims = argv[i + 1];
     else if (flag == "--out") out_ = argv[i + 1];
     else if (flag == "--errata") errata_ = argv[i + 1];
     else throw std::invalid_argument("unknown option " + flag);
   }
   for (auto& row : read_ledger(ledger))
     if (row.program == program_) rows_.push_back(std::move(row));
+  locations_ = read_claim_locations(claims);
   fs::create_directories(out_ / "records");
   fs::create_directories(out_ / "figures");
 }
@@ -216,26 +249,59 @@ Record& Session::fresh(const std::string& key) {
   return r;
 }
 
+namespace {
+// Half a unit from the print to the 12 significant digits of the evaluation: a rounding tie.
+bool rounding_tie(double value, const std::string& printed) {
+  return std::abs(std::abs(value - printed_value(printed)) - half_unit_tolerance(printed)) <=
+         1e-12 * std::max(1.0, std::abs(value));
+}
+
+// A reading matches the print within the row's tolerance, or as a rounding tie (labelled so).
+bool reading_matches(const Record& r, double value, std::string& label) {
+  if (!r.row.printed) return false;
+  if (std::abs(value - printed_value(*r.row.printed)) <= r.tolerance.value_or(0.0)) return true;
+  if (!rounding_tie(value, *r.row.printed)) return false;
+  label += " (a rounding tie: exactly half a unit from the print, which is one of its two roundings)";
+  return true;
+}
+} // namespace
+
 Record& Session::compare(const std::string& key, double computed, const std::string& function,
                          const std::string& note, double extra_tolerance) {
   Record& r = fresh(key);
   if (!r.row.printed) throw std::logic_error(key + ": compare() needs a printed value");
   r.computed = computed;
-  r.tolerance = half_unit_tolerance(*r.row.printed) + extra_tolerance;
-  r.verdict = std::abs(computed - printed_value(*r.row.printed)) <= *r.tolerance
-                  ? "reproduced"
-                  : "not-reproduced";
+  const double half = half_unit_tolerance(*r.row.printed), print = printed_value(*r.row.printed);
+  r.tolerance = half + extra_tolerance;
+  const double off = std::abs(computed - print);
+  r.verdict = off <= *r.tolerance ? "reproduced" : "not-reproduced";
   r.function = function;
   r.note = note;
+  // A rounding tie: the value lies exactly half a unit from the print (to the 12 significant
+  // digits of its evaluation), so the print is one of its two roundings. Recorded with both
+  // readings; the half unit is inside the tolerance, so no widening is needed.
+  if (extra_tolerance == 0.0 && rounding_tie(computed, *r.row.printed)) {
+    r.tie = true;
+    r.verdict = "reproduced";
+    const double other = print + (computed > print ? 2.0 : -2.0) * half;
+    const bool towards_zero = std::abs(print) < std::abs(other);
+    r.variants.push_back({std::string("rounding tie: rounded half ") + (towards_zero ? "towards zero (as truncation)" : "away from zero"),
+                          print, true, ""});
+    r.variants.push_back({std::string("rounding tie: rounded half ") + (towards_zero ? "away from zero" : "towards zero (as truncation)"),
+                          other, false, ""});
+    r.note += (r.note.empty() ? "" : "; ") + std::string("a rounding tie: the value is exactly half a unit from the print, which is its rounding half ") +
+              (towards_zero ? "towards zero (the other rounding prints " : "away from zero (the other rounding prints ") +
+              format_number(other, 12) + ")";
+  }
   return r;
 }
 
 Record& Session::explain(const std::string& key, const std::string& erratum_id,
                          const std::string& label, double variant_value) {
   Record& r = records_.at(key);
-  const bool matches =
-      std::abs(variant_value - printed_value(*r.row.printed)) <= r.tolerance.value_or(0.0);
-  r.variants.push_back({label, variant_value, matches, ""});
+  std::string text = label;
+  const bool matches = reading_matches(r, variant_value, text);
+  r.variants.push_back({text, variant_value, matches, ""});
   if (matches && r.verdict == "not-reproduced") {
     r.verdict = "erratum";
     r.erratum = erratum_id;
@@ -246,9 +312,9 @@ Record& Session::explain(const std::string& key, const std::string& erratum_id,
 Record& Session::tried(const std::string& key, const std::string& label, double variant_value,
                        const std::string& rejected_because) {
   Record& r = records_.at(key);
-  const bool matches = r.row.printed && std::abs(variant_value - printed_value(*r.row.printed)) <=
-                                            r.tolerance.value_or(0.0);
-  r.variants.push_back({label, variant_value, matches, matches ? rejected_because : std::string()});
+  std::string text = label;
+  const bool matches = reading_matches(r, variant_value, text);
+  r.variants.push_back({text, variant_value, matches, matches ? rejected_because : std::string()});
   return r;
 }
 
@@ -414,11 +480,15 @@ void Session::impact(Impact entry) { impacts_.push_back(std::move(entry)); }
 
 Record& Session::claim(const std::string& key, bool holds, std::optional<double> computed,
                        const std::string& function, const std::string& note) {
+  const auto at = locations_.find(key);
+  if (at != locations_.end() && !at->second.basis.empty())
+    return finding(key, holds, computed, function, note, at->second.basis);
   Record& r = fresh(key);
   r.computed = computed;
   r.verdict = holds ? "claim-holds" : "claim-fails";
   r.function = function;
   r.note = note;
+  if (at != locations_.end()) r.quote_span = at->second.span;
   return r;
 }
 
