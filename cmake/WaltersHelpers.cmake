@@ -8,7 +8,8 @@ function(walters_set_warnings target)
     # GCC 12 reports -Wmaybe-uninitialized false positives inside libstdc++ (std::regex,
     # std::function) once ASan instruments the code; they are not in the project's code.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+                                             -fno-sanitize-recover=undefined
+                                             $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

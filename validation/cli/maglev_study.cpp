@@ -290,7 +290,7 @@ Outcome run_maglev(const Case& c) {
       Eigen::MatrixXd q, rw;
       rd::maglev_weights(v, m, q, rw);
       const double lo = std::pow(two_pi * rd::robust_choices::f_range[0], 2), hi = std::pow(two_pi * rd::robust_choices::f_range[1], 2);
-      const auto robust = rd::robust_design(plant(0.5 * (lo + hi)), a1, lo, hi, q, rw, rd::choices::maglev_track_intensity,
+      const auto robust = cached_robust_design(plant(0.5 * (lo + hi)), a1, lo, hi, q, rw, rd::choices::maglev_track_intensity,
                                             rd::robust_choices::robust_target);
       const Eigen::MatrixXd cz = Eigen::MatrixXd::Identity(1, n);
       const auto loop = [&](double a) { return Eigen::MatrixXd(rd::closed(plant(a), cz, robust.design).A); };

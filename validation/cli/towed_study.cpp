@@ -372,7 +372,7 @@ Outcome run_towed(const Case& c) {
     Eigen::MatrixXd q, rw;
     rd::towed_weights(q, rw);
     const double lo = rd::robust_choices::k_range[0], hi = rd::robust_choices::k_range[1];
-    const auto robust = rd::robust_design(plant(0.5 * (lo + hi)), (plant(hi).A - plant(lo).A) / (hi - lo), lo, hi, q, rw,
+    const auto robust = cached_robust_design(plant(0.5 * (lo + hi)), (plant(hi).A - plant(lo).A) / (hi - lo), lo, hi, q, rw,
                                           rd::choices::towed_gust_intensity, rd::robust_choices::robust_target);
     const Eigen::MatrixXd cw = (Eigen::MatrixXd(1, 6) << 0, 1, 0, 0, 0, 0).finished();
     const auto loop = [&](double k) { return Eigen::MatrixXd(rd::closed(plant(k), cw, robust.design).A); };
