@@ -16,15 +16,26 @@
 #include "section_6_2_designs.hpp"
 #include "towed_inputs.hpp"
 
+#include "tsv.hpp"
+
+#include "walters/aero/lifting_line.hpp"
+#include "walters/aero/rectangular_lifting_line.hpp"
 #include "walters/annular/lifting_line.hpp"
 #include "walters/annular/vortex_ring_lattice.hpp"
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/hinf.hpp"
+#include "walters/control/time_response.hpp"
+#include "walters/maglev/surface_comparison.hpp"
+#include "walters/vortex/box_wing_downwash.hpp"
 #include "walters/towed/modal_control.hpp"
+
+#include "magneplane_surfaces.hpp"
 
 #include <algorithm>
 #include <array>
 #include <map>
+#include <numbers>
+#include <stdexcept>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -95,6 +106,61 @@ int light_pairs(const MaglevLoop& l) {
   return k;
 }
 
+// Section 5.1.1's conservatism (Table 5.2 claims) with the slopes of model m: the largest
+// |lumped simulation| / |surface| force and moment ratios over the five surfaces of Table 5.2.
+std::array<double, 2> conservatism(const slope_models::Scales& sc, int m) {
+  const walters::data::Table t(WALTERS_VALIDATION_DATA_DIR "/table_5_2_inputs.tsv");
+  std::map<std::string, double> p;
+  for (std::size_t i = 0; i < t.size(); ++i) p[t.text(i, "parameter")] = t.number(i, "value");
+  const std::size_t mi = static_cast<std::size_t>(m);
+  const mg::LumpedAeroModel sim{p.at("rho"), p.at("u0"), p.at("S_w"), p.at("l_w"), p.at("l_wr"), p.at("CLa_sim") * sc.scale[mi]};
+  const double alpha = p.at("alpha");
+  std::map<int, walters::audit::MagneplaneSurface> surface;
+  for (const auto& s : walters::audit::magneplane_surfaces()) surface[s.n] = s;
+  const double y0_over_s = walters::aero::spanwise_lift_location(
+      walters::aero::rectangular_wing_coefficients(surface.at(2).aspect_ratio, alpha));
+  std::array<double, 2> worst{};
+  for (int n : {1, 2, 3, 4, 6}) {
+    const int roll_sign = n == 2 ? 1 : n == 3 ? -1 : 0;
+    const auto lumped = mg::lumped_surface_contribution(sim, n, alpha);
+    const auto real = mg::surface_contribution(sim.density, sim.speed, surface.at(n).area, sc.surface_slope.at(n)[mi], p.at("l1"),
+                                               y0_over_s * surface.at(n).span, roll_sign, alpha);
+    worst[0] = std::max(worst[0], std::abs(lumped.force) / std::abs(real.force));
+    worst[1] = std::max(worst[1], std::abs(lumped.moment) / std::abs(real.moment));
+  }
+  return worst;
+}
+
+// Section 5.1.2's downwash moments over the surface moments (AHS, ASVS, APVS) with the slopes of
+// model m: the FVS circulation of Eq. (5.1) from the FVS slope (the thesis's 2.64 for the
+// empirical model), the panels' moments and the Section 5.1.1 surface moments from theirs.
+double largest_downwash_ratio(const slope_models::Scales& sc, int m) {
+  namespace vx = walters::vortex;
+  std::map<std::string, double> in;
+  const walters::data::Table t(WALTERS_VALIDATION_DATA_DIR "/section_5_1_2_inputs.tsv");
+  for (std::size_t i = 0; i < t.size(); ++i) in[t.text(i, "name")] = t.number(i, "value");
+  std::map<std::string, walters::audit::MagneplaneSurface> surf;
+  for (const auto& s : walters::audit::magneplane_surfaces()) surf[s.wing] = s;
+  const std::size_t mi = static_cast<std::size_t>(m);
+  const auto slope = [&](const std::string& w) { return sc.surface_slope.at(surf.at(w).n)[mi]; };
+  const auto& fvs = surf.at("FVS");
+  const double fvs_slope = m == 0 ? in["fvs_lift_slope"] : slope("FVS");
+  const double gamma = vx::fvs_vortex_strength(in["speed"], fvs.c_r, fvs.c_t, fvs_slope, in["alpha_deg"] * std::numbers::pi / 180.0);
+  const auto& side = surf.at("ASVS");
+  const auto& ahs = surf.at("AHS");
+  const vx::BoxWingGeometry box{in["l_y"], in["l_z"], ahs.c_r, side.c_r, side.c_t};
+  const vx::BoxWingDownwash dw(box, {gamma, in["speed"], in["vortex1_a0"], in["station_y0"], in["station_z0"], in["x_box_wing"]});
+  const double rho = in["density"], V1 = in["speed_section_5_1_1"];
+  double worst = 0.0;
+  for (const auto& [panel, w] : std::vector<std::pair<vx::BoxPanel, std::string>>{
+           {vx::BoxPanel::ahs, "AHS"}, {vx::BoxPanel::asvs, "ASVS"}, {vx::BoxPanel::apvs, "APVS"}}) {
+    const double s_slope = slope(w == "AHS" ? "AHS" : "ASVS");
+    const double surface_moment = walters::aero::lift(rho, V1, surf.at(w).area, s_slope, in["control_angle"]) * in["moment_arm_l1"];
+    worst = std::max(worst, std::abs(dw.moment(panel, rho, V1, s_slope) / surface_moment));
+  }
+  return worst;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -139,6 +205,8 @@ int main(int argc, char** argv) {
   // maglev_modal_control.cpp computes them (grid 0.05-20 Hz; light poles: zeta < 0.3).
   std::vector<std::vector<double>> concl_rows;
   std::string cnote;
+  std::map<std::string, std::array<double, 3>> maglev_verdict; // register id -> 1 holds / 0 fails per model
+  double seven_dof_gap[3]{};
   {
     VectorXd fgrid(301);
     for (int i = 0; i <= 300; ++i) fgrid(i) = 0.05 * std::pow(10.0, 2.6 * i / 300.0);
@@ -148,7 +216,7 @@ int main(int argc, char** argv) {
         if (std::abs(std::log(fgrid(i) / f0)) < std::abs(std::log(fgrid(best) / f0))) best = i;
       return db(best);
     };
-    double holds[5][3]{};
+    double holds[6][3]{};
     for (int m = 0; m < 3; ++m) {
       mg::MaglevParameters p = setup.p;
       p.lift_slope *= scale[m];
@@ -181,13 +249,50 @@ int main(int argc, char** argv) {
       }
       holds[3][m] = pk[0] < 0 && pk[1] < 0; // C5.1.3/modal-control-resonance, C6.1/maglev-modal-control-effective
       holds[4][m] = lg[1] > lg[0];          // C5.1.3/low-frequency-mixed
+      // C5.1.3/seven-dof-valid, the three claims of Figures 5-10 to 5-12 on the linear loops: the
+      // largest |z| and |theta| gaps between the 7-DOF and the 6-DOF responses to a 2 cm track
+      // step over 0-4 s fall as the bending frequency rises (to under a fifth of the 0.75 Hz gap
+      // by 10 Hz), and the steady |delta| (trim plus closed-loop DC response) falls.
+      {
+        const double step_ft = 0.02 / 0.3048;
+        const auto response = [&](const MaglevLoop& l) {
+          const auto z = ctl::zoh_discretise(l.a_cl, l.e, 0.01);
+          std::vector<std::array<double, 2>> out;
+          VectorXd x = VectorXd::Zero(l.a_cl.rows());
+          for (int k = 0; k <= 400; ++k, x = z.Phi * x + z.Gamma * step_ft) out.push_back({x(0), x(2)});
+          return out;
+        };
+        const auto r6 = response(rigid);
+        std::vector<double> dz, dth, dss;
+        for (double f : {0.75, 1.5, 2.5, 5.0, 10.0}) {
+          const MaglevLoop l = maglev_lqr(p, v, f, true, false, true);
+          const auto r7 = response(l);
+          double ez = 0, et = 0;
+          for (std::size_t k = 0; k < r7.size(); ++k) {
+            ez = std::max(ez, std::abs(r7[k][0] - r6[k][0]));
+            et = std::max(et, std::abs(r7[k][1] - r6[k][1]));
+          }
+          dz.push_back(ez);
+          dth.push_back(et);
+          mg::MaglevParameters pf = p;
+          pf.bending_frequency = two_pi * f;
+          const VectorXd x_ss = -l.a_cl.fullPivLu().solve(l.e * step_ft);
+          dss.push_back(std::abs(mg::longitudinal_trim(pf, mg::MaglevModel::flexible)(4) + x_ss(4)));
+        }
+        const auto falls = [](const std::vector<double>& g) { return std::is_sorted(g.rbegin(), g.rend()); };
+        holds[5][m] = falls(dz) && dz.back() < 0.2 * dz.front() && falls(dth) && dth.back() < 0.2 * dth.front() && falls(dss);
+        seven_dof_gap[m] = dz.back() / dz.front();
+      }
     }
-    const char* ids[5] = {"C5.1.3/one-flexible-mode", "C5.1.3/flexibility-near-rigid-modes", "C5.1.3/delta-nu-weights",
-                          "C5.1.3/modal-control-resonance", "C5.1.3/low-frequency-mixed"};
-    for (int i = 0; i < 5; ++i) {
-      concl_rows.push_back({static_cast<double>(i + 1), holds[i][0], holds[i][1], holds[i][2]});
-      cnote += std::to_string(i + 1) + " " + ids[i] + ": " + (holds[i][0] ? "holds" : "fails") + " / " + (holds[i][1] ? "holds" : "fails") +
-               " / " + (holds[i][2] ? "holds" : "fails") + "; ";
+    for (int m = 0; m < 3; ++m) {
+      maglev_verdict["C5.1.3/one-flexible-mode"][m] = holds[0][m];
+      maglev_verdict["C5.1.3/flexibility-near-rigid-modes"][m] = holds[1][m];
+      maglev_verdict["C5.1.3/delta-nu-weights"][m] = holds[2][m];
+      maglev_verdict["C5.1.3/modal-control-resonance"][m] = holds[3][m];
+      maglev_verdict["C6.1/maglev-modal-control-effective"][m] = holds[3][m];
+      maglev_verdict["C5.1.3/low-frequency-mixed"][m] = holds[4][m];
+      maglev_verdict["C5.1.3/seven-dof-valid"][m] = holds[5][m];
+      maglev_verdict["C6.1/other-tests-positive"][m] = holds[0][m] && holds[1][m] && holds[2][m];
     }
   }
 
@@ -198,6 +303,7 @@ int main(int argc, char** argv) {
   bool survives = true;
   double zeta_gain_lattice = 0.0, ratio_aft = 0.0;
   double towed_holds[2][3]{};
+  tw::StateSpace towed_ss[3]; // at the first k, per model (the empirical one is Eq. (3.59))
   for (int m = 1; m < 3; ++m) { // "empirical" is the thesis's own ring model, lifting line (3.59)
     const auto sa = ring_slope(ar_aft, models[static_cast<std::size_t>(m)]);
     const auto sf = ring_slope(ar_fore, models[static_cast<std::size_t>(m)]);
@@ -208,6 +314,7 @@ int main(int argc, char** argv) {
     bool ok = true;
     tnote += models[static_cast<std::size_t>(m)] + ": aft ring " + fmt(sa.value) + " (coarser lattice " + fmt(sa.previous) + "), fore ring " +
              fmt(sf.value) + " per rad; ";
+    towed_ss[m] = tw::towed_state_space(in.body, flight, aero.d, in.k_cases[0]);
     for (double k : in.k_cases) {
       const tw::StateSpace s = tw::towed_state_space(in.body, flight, aero.d, k);
       const auto m1 = tw::modal_lqr(s, tw::nominal_bryson_maxima(), tw::ControlSet::eta_only);
@@ -240,27 +347,92 @@ int main(int argc, char** argv) {
   }
   towed_holds[0][0] = towed_holds[0][1]; // "empirical" for the rings is Eq. (3.59)
   towed_holds[1][0] = towed_holds[1][1];
-  {
-    const char* ids[2] = {"C5.2.2/peak-damped", "C5.2.2/no-flexibility-effect"};
-    for (int i = 0; i < 2; ++i) {
-      concl_rows.push_back({static_cast<double>(6 + i), towed_holds[i][0], towed_holds[i][1], towed_holds[i][2]});
-      cnote += std::to_string(6 + i) + " " + ids[i] + ": " + (towed_holds[i][0] ? "holds" : "fails") + " / " +
-               (towed_holds[i][1] ? "holds" : "fails") + " / " + (towed_holds[i][2] ? "holds" : "fails") + "; ";
-    }
+  for (int m = 0; m < 3; ++m) {
+    maglev_verdict["C5.2.2/peak-damped"][m] = towed_holds[0][m];
+    maglev_verdict["C6.1/towed-modal-control-effective"][m] = towed_holds[0][m];
+    maglev_verdict["C5.2.2/no-flexibility-effect"][m] = towed_holds[1][m];
   }
+
+  // ====================================== every conclusion of the register, under each model
+  // Aerodynamic conclusions: Section 5.1.1's conservatism (T5.2 claims: ratios <= 1) and
+  // Section 5.1.2's negligible downwash (S5.1.2 claims: ratio < 10 %), with each model's slopes.
+  std::string anote;
+  double worst_lattice_ratio[2]{}, downwash_lattice = 0.0;
+  for (int m = 0; m < 3; ++m) {
+    const auto c = conservatism(sc, m);
+    const double d = largest_downwash_ratio(sc, m);
+    const bool conservative = c[0] <= 1.0 && c[1] <= 1.0, negligible = d < 0.10;
+    for (const char* id : {"C5.1.1/simulation-conservative", "C6.1/aerodynamics-adequate"}) maglev_verdict[id][static_cast<std::size_t>(m)] = conservative;
+    for (const char* id : {"C5.1.2/downwash-negligible", "C5.2.2/fore-wing-downwash"}) maglev_verdict[id][static_cast<std::size_t>(m)] = negligible;
+    if (m == 2) worst_lattice_ratio[0] = c[0], worst_lattice_ratio[1] = c[1], downwash_lattice = d;
+    anote += models[static_cast<std::size_t>(m)] + ": largest simulation/surface force ratio " + fmt(c[0]) + ", moment ratio " + fmt(c[1]) +
+             ", largest downwash/surface moment ratio " + fmt(d, 3) + "; ";
+  }
+  // C5.2.1/state-space: the printed A and B follow from the geometry under the thesis's ring
+  // model; with lattice slopes the entries move (largest relative change over the entries above
+  // 1e-9 of the largest, against the printed three significant figures: 0.5 %).
+  double ss_change[3]{};
+  for (int m = 1; m < 3; ++m) {
+    Eigen::Matrix<double, 6, 8> a0, a1;
+    a0 << towed_ss[1].A, towed_ss[1].B;
+    a1 << towed_ss[m].A, towed_ss[m].B;
+    const double floor = 1e-9 * a0.cwiseAbs().maxCoeff();
+    for (Eigen::Index i = 0; i < a0.size(); ++i)
+      if (std::abs(a0(i)) > floor) ss_change[m] = std::max(ss_change[m], std::abs(a1(i) / a0(i) - 1.0));
+  }
+  ss_change[0] = ss_change[1];
+  for (int m = 0; m < 3; ++m) maglev_verdict["C5.2.1/state-space"][static_cast<std::size_t>(m)] = ss_change[m] < 0.005;
+  // C6.2/lifting-line-low-aspect-ratio: lifting-line theory does not suit the Table 5.1 aspect
+  // ratios when its slope departs from the model's by more than 10 % on some surface (a project
+  // threshold); under the empirical model it is judged against Eq. (3.1).
+  double ll_departure[3]{};
+  for (int m = 0; m < 3; ++m)
+    for (const auto& [n, a] : sc.surface_slope) ll_departure[m] = std::max(ll_departure[m], std::abs(a[1] / a[static_cast<std::size_t>(m == 1 ? 0 : m)] - 1.0));
+  for (int m = 0; m < 3; ++m) maglev_verdict["C6.2/lifting-line-low-aspect-ratio"][static_cast<std::size_t>(m)] = ll_departure[m] > 0.10;
+
+  const walters::data::Table reg(WALTERS_CONCLUSIONS_TSV);
   int changed = 0;
-  for (const auto& r : concl_rows) changed += r[3] != r[1];
+  for (std::size_t i = 0; i < reg.size(); ++i) {
+    const std::string id = reg.text(i, "id");
+    const auto it = maglev_verdict.find(id);
+    if (it == maglev_verdict.end()) throw std::runtime_error("aero_models: conclusion " + id + " of the register is not re-judged");
+    const auto& h = it->second;
+    concl_rows.push_back({static_cast<double>(i + 1), h[0], h[1], h[2]});
+    changed += h[2] != h[0];
+    cnote += std::to_string(i + 1) + " " + id + ": " + (h[0] ? "holds" : "fails") + " / " + (h[1] ? "holds" : "fails") + " / " +
+             (h[2] ? "holds" : "fails") + "; ";
+    std::string how;
+    if (id == "C5.1.1/simulation-conservative" || id == "C6.1/aerodynamics-adequate")
+      how = "largest lumped-simulation / surface ratio, force " + fmt(worst_lattice_ratio[0]) + ", moment " + fmt(worst_lattice_ratio[1]) +
+            " (conservative when both <= 1; the y0/s of Table 5.1 kept)";
+    else if (id == "C5.1.2/downwash-negligible" || id == "C5.2.2/fore-wing-downwash")
+      how = "largest downwash / surface moment ratio " + fmt(downwash_lattice, 3) + " (negligible under 10 %; station y0, z0 as stated)";
+    else if (id == "C5.2.1/state-space")
+      how = "largest relative change of an A or B entry from Eq. (3.59) slopes " + fmt(100.0 * ss_change[2], 3) + " % (the print's 3 figures: 0.5 %)";
+    else if (id == "C6.2/lifting-line-low-aspect-ratio")
+      how = "largest departure of a lifting-line slope from the lattice " + fmt(100.0 * ll_departure[2], 3) + " % (threshold 10 %; from Eq. (3.1): " +
+            fmt(100.0 * ll_departure[0], 3) + " %)";
+    else if (id == "C5.1.3/seven-dof-valid")
+      how = "linear 2 cm step: 7-DOF/6-DOF |z| gap at 10 Hz over that at 0.75 Hz " + fmt(seven_dof_gap[2], 3) + " (holds below 0.2 and falling, likewise theta; steady |delta| falling)";
+    else
+      how = "recomputed as its audit program computes it, with the lattice slopes";
+    audit.finding("A/lattice/" + id, h[2] != 0.0, h[2], "walters::aero::vortex_lattice",
+                  "the register's conclusion " + id + " re-judged with the vortex-lattice slopes: " + how +
+                      ". Empirical / lifting-line / vortex-lattice: " + (h[0] ? "holds" : "fails") + " / " + (h[1] ? "holds" : "fails") +
+                      " / " + (h[2] ? "holds" : "fails"),
+                  "Section 6.2 recommends a lifting-surface analysis; the thesis does not give its results, so the project re-judges "
+                  "each conclusion of the register with the lattice slopes");
+  }
   audit.figure("conclusions_lattice",
-               "Vehicle conclusions of the register recomputed with the thesis's slope (empirical), lifting line and vortex lattice "
-               "(1 holds, 0 fails): 1 C5.1.3/one-flexible-mode, 2 C5.1.3/flexibility-near-rigid-modes, 3 C5.1.3/delta-nu-weights, "
-               "4 C5.1.3/modal-control-resonance (and C6.1/maglev-modal-control-effective), 5 C5.1.3/low-frequency-mixed, "
-               "6 C5.2.2/peak-damped (and C6.1/towed-modal-control-effective), 7 C5.2.2/no-flexibility-effect",
+               "The conclusions of the register (in its order, 1 to " + std::to_string(reg.size()) +
+                   ") recomputed with the thesis's slope (empirical), lifting line and vortex lattice (1 holds, 0 fails)",
                {"conclusion", "empirical", "lifting-line", "vortex-lattice"}, concl_rows,
                "set xlabel 'conclusion'\nset ylabel 'holds (1) / fails (0)'\nset yrange [-0.2:1.2]\nplot data u 1:2 w p pt 7 ps 2 t 'empirical', "
                "'' u 1:4 w p pt 6 ps 3 t 'vortex lattice'");
   audit.unstated("A/conclusions/changed-under-lattice", changed, "walters::aero::vortex_lattice",
-                 "number of the 7 recomputed vehicle conclusions whose verdict differs between the thesis's slope and the lattice; "
-                 "each: empirical / lifting-line / vortex-lattice: " + cnote);
+                 "number of the " + std::to_string(reg.size()) +
+                     " conclusions of the register whose verdict differs between the thesis's slope and the lattice; "
+                     "each: empirical / lifting-line / vortex-lattice: " + cnote + anote);
   audit.unstated("A/towed/ring-slopes", ratio_aft,
                  "walters::annular::solve_vortex_ring_lattice",
                  "value: aft ring lattice / Eq. (3.59) slope ratio; ring lattices " + std::to_string(ring_levels[2][0]) + " chordwise x " +

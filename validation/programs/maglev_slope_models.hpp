@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
 namespace slope_models {
@@ -27,6 +28,7 @@ struct Scales {
   double scale[3]{};        // C_La multiplier per model (empirical = 1)
   double worst_change = 0;  // largest relative change of a surface slope from the 24x24 lattice
   std::string note;         // each surface's slopes
+  std::map<int, std::array<double, 3>> surface_slope; // per rad, by Table 5.1 row n, per model
 };
 
 inline Scales maglev_slope_scales() {
@@ -47,6 +49,7 @@ inline Scales maglev_slope_scales() {
     const auto fine = aero::vortex_lattice(pf, planform_levels[1], planform_levels[1]);
     const double avl = 2.0 * fine.lift_slope - coarse.lift_slope;
     out.worst_change = std::max(out.worst_change, std::abs(avl - fine.lift_slope) / avl);
+    out.surface_slope[static_cast<int>(geometry.number(i, "n"))] = {a31, all, avl};
     weighted[0] += area * a31;
     weighted[1] += area * all;
     weighted[2] += area * avl;
