@@ -288,6 +288,7 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     std::string sha1;
     std::vector<std::string> rows; // a leading '!': the row's failure supports the conclusion
     Truth printed, corrected;
+    Truth lattice; // the finding A/lattice/<id> of aero_models: the conclusion with vortex-lattice slopes
   };
   std::vector<Conclusion> conclusions;
   {
@@ -301,7 +302,11 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     for (std::size_t i = 0; i < t.size(); ++i) {
       Conclusion c{t.text(i, "id"), t.text(i, "section"), t.text(i, "statement"), std::stol(t.text(i, "paragraph")),
                    std::stol(t.text(i, "start")), std::stol(t.text(i, "words")), t.text(i, "sha1"),
-                   split(t.text(i, "rows"), ','), std::nullopt, std::nullopt};
+                   split(t.text(i, "rows"), ','), std::nullopt, std::nullopt, std::nullopt};
+      if (const auto lt = by_key.find("A/lattice/" + c.id); lt != by_key.end() && lt->second->at("verdict").is_string()) {
+        const std::string v = lt->second->at("verdict").get<std::string>();
+        if (v == "finding-holds" || v == "finding-fails") c.lattice = v == "finding-holds";
+      }
       Truth p_claims = true, c_claims = true, p_values = true, c_values = true;
       bool any_claim = false;
       for (const auto& entry : c.rows) {
@@ -464,9 +469,10 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
          "Every conclusion of Chapters 5 and 6, in the project's words, with where the thesis states it, the rows "
          "it rests on and whether it holds as printed and once every erratum is corrected (computed from those "
          "rows' verdicts and the errata's recomputed impact; undetermined where a row depends on an input the "
-         "thesis does not state). Machine-readable: `conclusions.json`.\n\n"
-         "| conclusion | stated in | rests on | holds as printed | holds corrected | errata reaching it |\n"
-         "|---|---|---|---|---|---|\n";
+         "thesis does not state), and whether it holds with the thesis's lift-curve slopes replaced by the "
+         "vortex lattice's (the project's findings A/lattice/..., Section 6.2). Machine-readable: `conclusions.json`.\n\n"
+         "| conclusion | stated in | rests on | holds as printed | holds corrected | holds with the vortex lattice | errata reaching it |\n"
+         "|---|---|---|---|---|---|---|\n";
   std::size_t same = 0;
   for (const auto& c : conclusions) {
     auto as_json = [](Truth t) { return t ? json(*t) : json(nullptr); };
@@ -478,6 +484,7 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
                   {"rows", c.rows},
                   {"holds_as_printed", as_json(c.printed)},
                   {"holds_corrected", as_json(c.corrected)},
+                  {"holds_vortex_lattice", as_json(c.lattice)},
                   {"errata", errata_reaching[c.id]}});
     same += c.printed == c.corrected ? 1 : 0;
     std::string rows, errata;
@@ -489,7 +496,7 @@ ErrataSummary errata_and_rules(json& all, const fs::path& errata_md, const fs::p
     for (const auto& e : errata_reaching[c.id]) errata += (errata.empty() ? "" : ", ") + e;
     reg << "| `" << c.id << "`: " << cell(json(c.statement)) << " | Section " << c.section << ", paragraph "
         << c.paragraph << " | " << rows << " | " << truth_text(c.printed) << " | " << truth_text(c.corrected)
-        << " | " << (errata.empty() ? "—" : errata) << " |\n";
+        << " | " << truth_text(c.lattice) << " | " << (errata.empty() ? "—" : errata) << " |\n";
   }
   reg << "\n" << conclusions.size() << " conclusions; " << same << " have the same outcome as printed and corrected.\n";
   std::ofstream(out / "conclusions.json") << cj.dump(2) << '\n';
