@@ -10,6 +10,7 @@
 // lumping itself is kept). Towed: the ring slopes enter the Section 3.3.1 derivatives directly.
 // Panel counts and convergence are reported. Ledger: validation/ledger/aero_models.tsv.
 
+#include "aero_model.hpp"
 #include "audit.hpp"
 #include "maglev_inputs.hpp"
 #include "maglev_slope_models.hpp"
@@ -49,6 +50,9 @@ namespace tw = walters::towed;
 std::string fmt(double v, int digits = 4) { return walters::audit::format_number(v, digits); }
 
 const auto& models = slope_models::names;
+aero_model::Model model_at(int m) {
+  return std::array{aero_model::Model::empirical, aero_model::Model::lifting_line, aero_model::Model::vortex_lattice}[static_cast<std::size_t>(m)];
+}
 
 // Ring lattice levels (chordwise x circumferential); the finest is used.
 const std::array<std::array<int, 2>, 3> ring_levels{{{4, 32}, {8, 64}, {12, 96}}};
@@ -183,8 +187,7 @@ int main(int argc, char** argv) {
   std::string mnote;
   double drop_lattice = 0.0;
   for (int m = 0; m < 3; ++m) {
-    mg::MaglevParameters p = setup.p;
-    p.lift_slope *= scale[m];
+    const mg::MaglevParameters p = aero_model::maglev_parameters(setup.p, {model_at(m)});
     bool ok = true;
     mnote += models[static_cast<std::size_t>(m)] + " (C_La " + fmt(p.lift_slope) + "): ";
     for (double f : {2.5, 0.75}) {
@@ -218,8 +221,7 @@ int main(int argc, char** argv) {
     };
     double holds[6][3]{};
     for (int m = 0; m < 3; ++m) {
-      mg::MaglevParameters p = setup.p;
-      p.lift_slope *= scale[m];
+      const mg::MaglevParameters p = aero_model::maglev_parameters(setup.p, {model_at(m)});
       const auto& v = setup.v;
       const MaglevLoop rigid = maglev_lqr(p, v, 0.0, false, false, false);
       const VectorXd b_rigid = bode_z_db(rigid, fgrid);
@@ -308,8 +310,7 @@ int main(int argc, char** argv) {
     const auto sa = ring_slope(ar_aft, models[static_cast<std::size_t>(m)]);
     const auto sf = ring_slope(ar_fore, models[static_cast<std::size_t>(m)]);
     if (m == 2) ratio_aft = sa.value / an::lifting_line_lift_curve_slope(ar_aft);
-    const auto aero = tw::stability_derivatives(in.geometry, in.flight, sa.value, sf.value, towed_inputs::dCm_dxi(),
-                                                tw::polar_induced_drag_factor(ar_aft));
+    const auto aero = aero_model::towed_derivatives(in, {model_at(m)}); // the ring lattice at the finest level of ring_levels
     const tw::SteadyFlight flight{in.flight.u0, in.flight.L_v, aero.D_v};
     bool ok = true;
     tnote += models[static_cast<std::size_t>(m)] + ": aft ring " + fmt(sa.value) + " (coarser lattice " + fmt(sa.previous) + "), fore ring " +
