@@ -20,6 +20,12 @@
 #include "walters/control/lqr.hpp"
 #include "walters/control/lyapunov.hpp"
 #include "walters/control/state_space.hpp"
+#include "walters/control/bryson.hpp"
+#include "walters/control/care_alternatives.hpp"
+#include "walters/control/care_condition.hpp"
+#include "walters/control/frequency_response.hpp"
+#include "walters/control/lqr_margins.hpp"
+#include "walters/control/time_response.hpp"
 
 #include <cmath>
 #include <complex>
@@ -257,6 +263,219 @@ BOOST_AUTO_TEST_CASE(loop_margins_under_similarity_and_time_unit) {
     finite += std::isfinite(b0.phase_margin_frequency) + std::isfinite(b0.gain_upper_frequency);
   }
   BOOST_TEST(finite >= 2); // the LQG loop has finite margins to compare
+}
+
+// lqr_margins: L(s) = G (sI - A)^-1 B. Similarity (B' = T^-1 B, G' = G T) leaves L unchanged;
+// an input change u = S u' (B' = B S, G' = S^-1 G, R' = S^T R S) gives L' = S^-1 L S, and
+// R'^{1/2} = U R^{1/2} S (U orthogonal, polar factor), so the return difference
+// R'^{1/2}(I + L')R'^{-1/2} = U R^{1/2}(I + L)R^{-1/2} U^T keeps its singular values; a diagonal S
+// keeps every channel loop l_i. Time t = c t' (A' = cA, B' = cB, G' = G): L'(s) = L(s/c), so the
+// minimum is the same, at c times the frequency; gain and phase margins unchanged.
+BOOST_AUTO_TEST_CASE(lqr_margins_under_similarity_input_scaling_and_time_unit) {
+  const Plant p = plant();
+  const MatrixXd q = p.C.transpose() * p.C, r = MatrixXd::Identity(2, 2);
+  const MatrixXd g = ctl::lqr(p.A, p.B, q, r).G;
+  const VectorXd omega = ctl::logspace_omega(1e-3, 1e3, 2000);
+  const ctl::LqrMargins base = ctl::lqr_margins(p.A, p.B, g, r, omega);
+  // guaranteed_margins_hold itself is not compared: here C B = 0, so sigma_min of the return
+  // difference approaches 1 from above as 1/omega^4 and sits within rounding of its 1 - 1e-9
+  // threshold at the top of the grid (the flag is decided by rounding in every coordinate).
+  const auto same_channels = [&](const ctl::LqrMargins& m) {
+    BOOST_TEST_REQUIRE(m.channels.size() == base.channels.size());
+    for (std::size_t i = 0; i < m.channels.size(); ++i) {
+      BOOST_TEST(m.channels[i].gain_lower == base.channels[i].gain_lower, boost::test_tools::tolerance(1e-7));
+      if (std::isfinite(base.channels[i].gain_upper))
+        BOOST_TEST(m.channels[i].gain_upper == base.channels[i].gain_upper, boost::test_tools::tolerance(1e-7));
+      else
+        BOOST_TEST(std::isinf(m.channels[i].gain_upper));
+      if (std::isfinite(base.channels[i].phase_margin_deg))
+        BOOST_TEST(m.channels[i].phase_margin_deg == base.channels[i].phase_margin_deg, boost::test_tools::tolerance(1e-7));
+      BOOST_TEST(m.channels[i].stable_at_guarantee == base.channels[i].stable_at_guarantee);
+    }
+  };
+  for (const MatrixXd& t : {stress_t(4), random_t(4, 11)}) {
+    const Scaled s = scaled(p, t);
+    const ctl::LqrMargins m = ctl::lqr_margins(s.A, s.B, g * t, r, omega);
+    BOOST_TEST(m.min_return_difference == base.min_return_difference, boost::test_tools::tolerance(1e-8));
+    same_channels(m);
+  }
+  const MatrixXd sd = (MatrixXd(2, 2) << 1e-3, 0, 0, 1e3).finished();
+  const ctl::LqrMargins md = ctl::lqr_margins(p.A, p.B * sd, sd.inverse() * g, sd.transpose() * r * sd, omega);
+  BOOST_TEST(md.min_return_difference == base.min_return_difference, boost::test_tools::tolerance(1e-8));
+  same_channels(md);
+  const MatrixXd sf = (MatrixXd(2, 2) << 1e-3, 0, 0.5, 1e3).finished();
+  const ctl::LqrMargins mf = ctl::lqr_margins(p.A, p.B * sf, sf.inverse() * g, sf.transpose() * r * sf, omega);
+  BOOST_TEST(mf.min_return_difference == base.min_return_difference, boost::test_tools::tolerance(1e-8));
+  for (double c : {1e-3, 1e3}) {
+    const ctl::LqrMargins m = ctl::lqr_margins(c * p.A, c * p.B, g, r, c * omega);
+    BOOST_TEST(m.min_return_difference == base.min_return_difference, boost::test_tools::tolerance(1e-8));
+    BOOST_TEST(m.omega_at_min == c * base.omega_at_min, boost::test_tools::tolerance(1e-8));
+    same_channels(m);
+    // The default grid follows the pole magnitudes, so it scales with c too.
+    const ctl::LqrMargins d = ctl::lqr_margins(c * p.A, c * p.B, g, r);
+    BOOST_TEST(d.min_return_difference == ctl::lqr_margins(p.A, p.B, g, r).min_return_difference,
+               boost::test_tools::tolerance(1e-6));
+  }
+}
+
+// frequency_response: G(s) = C (sI - A)^-1 B + D. Similarity leaves G unchanged; y' = So y,
+// u = Si u' give G' = So G Si; time t = c t' gives G'(j c w) = G(j w).
+BOOST_AUTO_TEST_CASE(frequency_response_under_similarity_scalings_and_time_unit) {
+  const Plant p = plant();
+  const MatrixXd d = (MatrixXd(2, 2) << 0.1, 0, 0, -0.2).finished();
+  const VectorXd omega = ctl::logspace_omega(1e-2, 1e2, 200);
+  const ctl::FrequencyResponse base = ctl::frequency_response(p.A, p.B, p.C, d, omega);
+  const auto worst = [&](const ctl::FrequencyResponse& f, const MatrixXd& so, const MatrixXd& si) {
+    double w = 0.0;
+    for (std::size_t k = 0; k < f.values.size(); ++k) {
+      const Eigen::MatrixXcd expect = so.cast<cd>() * base.values[k] * si.cast<cd>();
+      w = std::max(w, (f.values[k] - expect).norm() / expect.norm());
+    }
+    return w;
+  };
+  const MatrixXd id = MatrixXd::Identity(2, 2);
+  for (const MatrixXd& t : {stress_t(4), random_t(4, 13)}) {
+    const Scaled s = scaled(p, t);
+    BOOST_TEST(worst(ctl::frequency_response(s.A, s.B, s.C, d, omega), id, id) < 1e-9);
+  }
+  const MatrixXd so = (MatrixXd(2, 2) << 10, 0, 1, 0.01).finished(), si = (MatrixXd(2, 2) << 1e-3, 0, 0.5, 1e3).finished();
+  BOOST_TEST(worst(ctl::frequency_response(p.A, p.B * si, so * p.C, so * d * si, omega), so, si) < 1e-9);
+  for (double c : {1e-3, 1e3})
+    BOOST_TEST(worst(ctl::frequency_response(c * p.A, c * p.B, p.C, d, c * omega), id, id) < 1e-9);
+}
+
+// ZOH and simulation: x = T x' gives Phi' = T^-1 Phi T, Gamma' = T^-1 Gamma, x' = T^-1 x and y
+// unchanged; u = Si u' gives Gamma' = Gamma Si and the same y for u' = Si^-1 u; y' = So y; time
+// t = c t' (A' = cA, B' = cB, h' = h / c) leaves Phi, Gamma, x and y unchanged and t' = t / c.
+BOOST_AUTO_TEST_CASE(time_response_under_similarity_scalings_and_time_unit) {
+  const Plant p = plant();
+  const MatrixXd d = MatrixXd::Zero(2, 2);
+  const double h = 0.01;
+  const ctl::ZohModel z = ctl::zoh_discretise(p.A, p.B, h);
+  MatrixXd u(300, 2);
+  for (Eigen::Index k = 0; k < u.rows(); ++k) u.row(k) << std::sin(0.05 * static_cast<double>(k)), (k < 100 ? 1.0 : -0.5);
+  const VectorXd x0 = (VectorXd(4) << 0.1, -0.2, 0.3, 0.05).finished();
+  const ctl::TimeResponse base = ctl::simulate_zoh(p.A, p.B, p.C, d, u, h, x0);
+  const ctl::TimeResponse step = ctl::step_response(p.A, p.B, p.C, d, 1, 3.0, h);
+  for (const MatrixXd& t : {stress_t(4), random_t(4, 17)}) {
+    const Scaled s = scaled(p, t);
+    const ctl::ZohModel zs = ctl::zoh_discretise(s.A, s.B, h);
+    BOOST_TEST(rel(t * zs.Phi * t.inverse(), z.Phi) < 1e-9);
+    BOOST_TEST(rel(t * zs.Gamma, z.Gamma) < 1e-9);
+    const ctl::TimeResponse r = ctl::simulate_zoh(s.A, s.B, s.C, d, u, h, t.inverse() * x0);
+    BOOST_TEST(rel(r.y, base.y) < 1e-9);
+    BOOST_TEST(rel(r.x * t.transpose(), base.x) < 1e-9);
+    BOOST_TEST(rel(ctl::step_response(s.A, s.B, s.C, d, 1, 3.0, h).y, step.y) < 1e-9);
+  }
+  const MatrixXd so = (MatrixXd(2, 2) << 10, 0, 1, 0.01).finished(), si = (MatrixXd(2, 2) << 1e-3, 0, 0.5, 1e3).finished();
+  BOOST_TEST(rel(ctl::zoh_discretise(p.A, p.B * si, h).Gamma, z.Gamma * si) < 1e-12);
+  const ctl::TimeResponse rs = ctl::simulate_zoh(p.A, p.B * si, so * p.C, d, u * si.inverse().transpose(), h, x0);
+  BOOST_TEST(rel(rs.y, base.y * so.transpose()) < 1e-9);
+  for (double c : {1e-3, 1e3}) {
+    const ctl::ZohModel zc = ctl::zoh_discretise(c * p.A, c * p.B, h / c);
+    BOOST_TEST(rel(zc.Phi, z.Phi) < 1e-12);
+    BOOST_TEST(rel(zc.Gamma, z.Gamma) < 1e-12);
+    const ctl::TimeResponse rc = ctl::simulate_zoh(c * p.A, c * p.B, p.C, d, u, h / c, x0);
+    BOOST_TEST(rel(rc.y, base.y) < 1e-10);
+    BOOST_TEST(rel(c * rc.t, base.t) < 1e-12);
+    const ctl::TimeResponse sc = ctl::step_response(c * p.A, c * p.B, p.C, d, 1, 3.0 / c, h / c);
+    BOOST_TEST_REQUIRE(sc.y.rows() == step.y.rows());
+    BOOST_TEST(rel(sc.y, step.y) < 1e-10);
+  }
+}
+
+// Bryson weights: Q = C^T diag(1/y_max^2) C, R = rho diag(1/u_max^2). x = T x' (C' = C T) gives
+// Q' = T^T Q T; y' = s y with y_max' = s y_max (diagonal s) leaves Q unchanged; u = S u' with
+// u_max' = S^-1 u_max gives R' = S^T R S; a change of time unit changes neither. The LQR gain
+// from these weights then transforms as G' = S^-1 G T.
+BOOST_AUTO_TEST_CASE(bryson_under_similarity_scalings_and_time_unit) {
+  const Plant p = plant();
+  const VectorXd y_max = (VectorXd(2) << 0.1, 0.02).finished(), u_max = (VectorXd(2) << 5.0, 2.0).finished();
+  const ctl::BrysonWeights base = ctl::bryson_weights(p.C, y_max, u_max, 0.5);
+  const VectorXd sy = (VectorXd(2) << 1e-4, 1e4).finished(), su = (VectorXd(2) << 1e3, 1e-3).finished();
+  const MatrixXd sdiag = su.asDiagonal();
+  const MatrixXd g = ctl::lqr(p.A, p.B, base.Q, base.R).G;
+  for (const MatrixXd& t : {stress_t(4), random_t(4, 19)}) {
+    const Scaled s = scaled(p, t);
+    const ctl::BrysonWeights w = ctl::bryson_weights(sy.asDiagonal() * s.C, sy.cwiseProduct(y_max), u_max.cwiseQuotient(su), 0.5);
+    BOOST_TEST(rel(t.transpose().inverse() * w.Q * t.inverse(), base.Q) < 1e-10);
+    BOOST_TEST(rel(w.R, sdiag * base.R * sdiag) < 1e-12);
+    const MatrixXd gs = ctl::lqr(s.A, s.B * sdiag, w.Q, w.R).G;
+    BOOST_TEST(rel(sdiag * gs * t.inverse(), g) < 1e-8);
+  }
+}
+
+// The CARE alternatives solve the same equation as solve_care, so K transforms as there:
+// K' = T^T K T under x = T x', unchanged under u = S u' (R' = S^T R S), K' = K / c under t = c t';
+// the Newton–Kleinman start G0 is moved with the gain (G0' = S^-1 G0 T).
+BOOST_AUTO_TEST_CASE(care_alternatives_under_similarity_input_scaling_and_time_unit) {
+  const Plant p = plant();
+  const MatrixXd q = p.C.transpose() * p.C + 0.01 * MatrixXd::Identity(4, 4), r = MatrixXd::Identity(2, 2);
+  const MatrixXd k = ctl::solve_care(p.A, p.B, q, r).K;
+  const MatrixXd g0 = MatrixXd::Zero(2, 4); // A is Hurwitz
+  const MatrixXd sc = (MatrixXd(2, 2) << 1e-3, 0, 0.5, 1e3).finished();
+  BOOST_TEST(rel(ctl::solve_care_sign(p.A, p.B, q, r).K, k) < 1e-9);
+  BOOST_TEST(rel(ctl::solve_care_newton_kleinman(p.A, p.B, q, r, g0).K, k) < 1e-9);
+  for (const MatrixXd& t : {stress_t(4), random_t(4, 23)}) {
+    const Scaled s = scaled(p, t);
+    const MatrixXd qs = t.transpose() * q * t, ti = t.inverse();
+    BOOST_TEST(rel(ti.transpose() * ctl::solve_care_sign(s.A, s.B, qs, r).K * ti, k) < 1e-8);
+    BOOST_TEST(rel(ti.transpose() * ctl::solve_care_newton_kleinman(s.A, s.B, qs, r, g0 * t).K * ti, k) < 1e-8);
+  }
+  BOOST_TEST(rel(ctl::solve_care_sign(p.A, p.B * sc, q, sc.transpose() * r * sc).K, k) < 1e-8);
+  BOOST_TEST(rel(ctl::solve_care_newton_kleinman(p.A, p.B * sc, q, sc.transpose() * r * sc, g0).K, k) < 1e-8);
+  for (double c : {1e-3, 1e3}) {
+    BOOST_TEST(rel(c * ctl::solve_care_sign(c * p.A, c * p.B, q, r).K, k) < 1e-9);
+    BOOST_TEST(rel(c * ctl::solve_care_newton_kleinman(c * p.A, c * p.B, q, r, g0).K, k) < 1e-9);
+  }
+}
+
+// care_condition_estimate: kappa is a normwise (Frobenius) relative condition number, so it is
+// invariant under an orthogonal change of state coordinates, under any input change u = S u'
+// (S = B R^-1 B^T and K unchanged), and under t = c t' (Omega^-1 scales by 1/c, the numerator
+// over ||K|| by c). A badly scaled T is a different perturbation class: kappa may change there,
+// and that is correct; only finiteness and the lower-bound property are asserted for it.
+BOOST_AUTO_TEST_CASE(care_condition_under_orthogonal_similarity_input_scaling_and_time_unit) {
+  const Plant p = plant();
+  const MatrixXd q = p.C.transpose() * p.C + 0.01 * MatrixXd::Identity(4, 4), r = MatrixXd::Identity(2, 2);
+  const MatrixXd k = ctl::solve_care(p.A, p.B, q, r).K;
+  const double base = ctl::care_condition_estimate(p.A, p.B, q, r, k, 30);
+  BOOST_TEST(base > 1.0);
+  const MatrixXd u = Eigen::HouseholderQR<MatrixXd>(random_t(4, 29)).householderQ();
+  const double orth = ctl::care_condition_estimate(u.transpose() * p.A * u, u.transpose() * p.B, u.transpose() * q * u, r,
+                                                   u.transpose() * k * u, 30);
+  BOOST_TEST(orth == base, boost::test_tools::tolerance(1e-6));
+  const MatrixXd sc = (MatrixXd(2, 2) << 1e-3, 0, 0.5, 1e3).finished();
+  BOOST_TEST(ctl::care_condition_estimate(p.A, p.B * sc, q, sc.transpose() * r * sc, k, 30) == base,
+             boost::test_tools::tolerance(1e-6));
+  for (double c : {1e-3, 1e3})
+    BOOST_TEST(ctl::care_condition_estimate(c * p.A, c * p.B, q, r, k / c, 30) == base, boost::test_tools::tolerance(1e-6));
+  const MatrixXd t = stress_t(4);
+  const Scaled s = scaled(p, t);
+  BOOST_TEST(std::isfinite(ctl::care_condition_estimate(s.A, s.B, t.transpose() * q * t, r, t.transpose() * k * t, 30)));
+}
+
+// An output scaling y' = s y multiplies the H-infinity norm by |s|, up to s = 1e300 (the
+// Hamiltonian test squares gamma; before the norm was normalised by a power of two this failed
+// with an internal eigenvalue routine's "A must be finite" instead of returning the norm).
+BOOST_AUTO_TEST_CASE(hinf_norm_near_overflow_scales_and_names_the_public_inputs) {
+  const Plant p = plant();
+  const MatrixXd d = MatrixXd::Zero(2, 2);
+  const double base = ctl::hinf_norm(p.A, p.B, p.C, d);
+  for (double s : {1e150, 1e300}) {
+    BOOST_TEST(ctl::hinf_norm(p.A, s * p.B, p.C, d) == s * base, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(ctl::hinf_norm(ctl::StateSpace{p.A, p.B, s * p.C, d}) == s * base, boost::test_tools::tolerance(1e-9));
+  }
+  // A norm beyond the double range is refused with the public function's inputs named.
+  try {
+    (void)ctl::hinf_norm(ctl::StateSpace{p.A, 1e300 * p.B, 1e300 * p.C, d});
+    BOOST_FAIL("expected an overflow error");
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what.find("H-infinity norm") != std::string::npos);
+    BOOST_TEST(what.find("sys.B") != std::string::npos);
+    BOOST_TEST(what.find("linalg") == std::string::npos, what);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

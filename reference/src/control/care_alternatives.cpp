@@ -2,6 +2,7 @@
 #include "walters/linalg/lapack.hpp"
 
 #include "care_internal.hpp"
+#include "balance.hpp"
 #include "validate.hpp"
 #include "walters/control/errors.hpp"
 #include "walters/control/lyapunov.hpp"
@@ -27,7 +28,11 @@ IterativeCareSolution solve_care_sign(const Eigen::MatrixXd& a, const Eigen::Mat
   const Eigen::Index n = a.rows();
   const Eigen::MatrixXd q = detail::symmetric_part(q_in);
   const Eigen::MatrixXd s = detail::riccati_s(b, r);
-  Eigen::MatrixXd z = detail::hamiltonian(a, s, q);
+  // On balanced coordinates x = D x~ (K = D^-T K~ D^-1): a badly scaled state otherwise makes
+  // the first sign iterate numerically singular.
+  const Eigen::VectorXd dv = detail::state_balance(a, b, q);
+  const Eigen::MatrixXd di = dv.cwiseInverse().asDiagonal(), dd = dv.asDiagonal();
+  Eigen::MatrixXd z = detail::hamiltonian(detail::balance_similarity(a, dv), di * s * di, dd * q * dd);
   IterativeCareSolution out;
   bool scaling = true, converged = false;
   for (int it = 0; it < max_iterations; ++it) {
@@ -57,7 +62,7 @@ IterativeCareSolution solve_care_sign(const Eigen::MatrixXd& a, const Eigen::Mat
   Eigen::MatrixXd lhs(2 * n, n), rhs(2 * n, n);
   lhs << z.topRightCorner(n, n), z.bottomRightCorner(n, n) + Eigen::MatrixXd::Identity(n, n);
   rhs << z.topLeftCorner(n, n) + Eigen::MatrixXd::Identity(n, n), z.bottomLeftCorner(n, n);
-  out.K = detail::symmetric_part(lhs.colPivHouseholderQr().solve(-rhs));
+  out.K = detail::symmetric_part(di * lhs.colPivHouseholderQr().solve(-rhs) * di);
   out.relative_residual = detail::residual_y(a, detail::riccati_factor(b, r), q, out.K).relative;
   if (!is_hurwitz(a - s * out.K))
     throw convergence_error(ref, "solution not stabilising", "A - B R^-1 B^T K is not Hurwitz");

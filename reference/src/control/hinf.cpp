@@ -30,6 +30,8 @@ double sigma_max_at(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, con
   m.diagonal().array() += cd(0.0, omega);
   const MatrixXcd g = c.cast<cd>() * m.partialPivLu().solve(b.cast<cd>()) + d.cast<cd>();
   (void)n;
+  // An overflowing G(j omega) has no finite norm: +inf, refused by the caller with its names.
+  if (!g.allFinite()) return std::numeric_limits<double>::infinity();
   return linalg::complex_singular_values(g)(0);
 }
 
@@ -62,7 +64,16 @@ HinfNorm norm_impl(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, cons
   require_stable(ref, in + "A", a);
   // On balanced state coordinates: the imaginary-axis test below compares with ||H||_F.
   const Eigen::VectorXd sc = detail::state_balance(a, b, c);
-  return norm_on_balanced(detail::balance_similarity(a, sc), sc.cwiseInverse().asDiagonal() * b, c * sc.asDiagonal(), d);
+  const MatrixXd ab = detail::balance_similarity(a, sc), bb = sc.cwiseInverse().asDiagonal() * b, cb = c * sc.asDiagonal();
+  // The norm is scaled to about 1 by a power of two (exact): the Hamiltonian test squares
+  // gamma, which overflows from norms near 1e154 on although the norm itself is finite.
+  double est = d.size() ? linalg::singular_values(d)(0) : 0.0;
+  for (const double w : {0.0, detail::spectrum(ab).cwiseAbs().minCoeff()}) est = std::max(est, sigma_max_at(ab, bb, cb, d, w));
+  detail::require_finite_result(ref, "the H-infinity norm of (" + in + "A, " + in + "B, " + in + "C, " + in + "D)", est);
+  const double sigma = est > 0.0 ? std::ldexp(1.0, std::ilogb(est)) : 1.0;
+  HinfNorm out = norm_on_balanced(ab, bb, cb / sigma, d / sigma);
+  out.norm *= sigma;
+  return out;
 }
 
 HinfNorm norm_on_balanced(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, const MatrixXd& d) {

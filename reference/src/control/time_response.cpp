@@ -1,5 +1,6 @@
 #include "walters/control/time_response.hpp"
 
+#include "balance.hpp"
 #include "validate.hpp"
 #include "walters/error.hpp"
 
@@ -38,14 +39,17 @@ ZohModel zoh_discretise(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, doub
   check_ab(a, b);
   check::positive(time_response_ref, "sample interval h", h);
   const Eigen::Index n = a.rows(), m = b.cols();
+  // On balanced coordinates x = D x~ (Phi = D Phi~ D^-1, Gamma = D Gamma~): the error of the
+  // exponential then does not grow with the condition of the state's scaling.
+  const Eigen::VectorXd dv = detail::state_balance(a, b, Eigen::MatrixXd(0, n));
   Eigen::MatrixXd big = Eigen::MatrixXd::Zero(n + m, n + m);
-  big.topLeftCorner(n, n) = a * h;
-  big.topRightCorner(n, m) = b * h;
+  big.topLeftCorner(n, n) = detail::balance_similarity(a, dv) * h;
+  big.topRightCorner(n, m) = dv.cwiseInverse().asDiagonal() * b * h;
   const Eigen::MatrixXd e = big.exp();
   if (!e.allFinite())
     throw walters::domain_error(time_response_ref, "exp([A B; 0 0] h) must be finite (A h overflows), got a "
                                      "non-finite entry for h = " + format_value(h));
-  return {e.topLeftCorner(n, n), e.topRightCorner(n, m)};
+  return {dv.asDiagonal() * e.topLeftCorner(n, n) * dv.cwiseInverse().asDiagonal(), dv.asDiagonal() * e.topRightCorner(n, m)};
 }
 
 TimeResponse simulate_zoh(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
