@@ -478,4 +478,19 @@ BOOST_AUTO_TEST_CASE(hinf_norm_near_overflow_scales_and_names_the_public_inputs)
   }
 }
 
+// Noise covariances W' = s W, V' = s V give P' = s P (the filter Riccati equation is homogeneous
+// of degree one in (P, W, V)) and L' = L, up to s = 1e+-300. Before the Hamiltonian's block
+// scaling used stableNorm() this failed with the internal dual CARE's "Q(0,0) must be finite"
+// (V tiny) or "R not symmetric positive definite" (W huge).
+BOOST_AUTO_TEST_CASE(kalman_noise_scaling_near_overflow) {
+  const Plant p = plant();
+  const MatrixXd w = MatrixXd::Identity(2, 2), v = 0.01 * MatrixXd::Identity(2, 2);
+  const ctl::KalmanResult base = ctl::kalman(p.A, p.B, p.C, w, v);
+  for (double s : {1e-300, 1e300}) {
+    const ctl::KalmanResult k = ctl::kalman(p.A, p.B, p.C, s * w, s * v);
+    BOOST_TEST(rel(k.P / s, base.P) < 1e-8);
+    BOOST_TEST(rel(k.L, base.L) < 1e-8);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -78,8 +78,10 @@ KalmanResult kalman(const Eigen::MatrixXd& a, const Eigen::MatrixXd& g, const Ei
   // V/alpha, whose Hamiltonian has blocks of equal norm sqrt(||GWG^T|| ||C^T V^-1 C||). Without it
   // a precise sensor (V ~ 1e-8) inflates ||H|| and a slow mode looks like an axis eigenvalue.
   const Eigen::MatrixXd vs = detail::symmetric_part(v);
-  const double sn = (c.transpose() * Eigen::LLT<Eigen::MatrixXd>(vs).solve(c)).norm(), qn = gwg.norm();
-  const double alpha = (sn > 0.0 && qn > 0.0) ? std::exp2(std::round(0.5 * std::log2(qn / sn))) : 1.0;
+  // stableNorm() and a difference of logarithms: norm() squares entries near 1e154 and up, and
+  // qn / sn overflows for W, V near 1e+-300 (alpha 0 or inf).
+  const double sn = (c.transpose() * Eigen::LLT<Eigen::MatrixXd>(vs).solve(c)).stableNorm(), qn = gwg.stableNorm();
+  const double alpha = (sn > 0.0 && qn > 0.0) ? std::exp2(std::round(0.5 * (std::log2(qn) - std::log2(sn)))) : 1.0;
   const CareSolution dual = solve_care(a.transpose(), c.transpose(), gwg / alpha, vs / alpha, opts);
   KalmanResult out;
   out.P = alpha * detail::symmetric_part(dual.K);
