@@ -493,4 +493,18 @@ BOOST_AUTO_TEST_CASE(kalman_noise_scaling_near_overflow) {
   }
 }
 
+// B near 1e160 makes S = B R^-1 B^T overflow: lqr() refuses it naming B R^-1 B^T (before: the
+// PBH threshold's ||[A B]||_F overflowed, then the ordered Schur form's "M(1,5)" was named).
+BOOST_AUTO_TEST_CASE(lqr_overflowing_input_map_names_b_r_b) {
+  const Plant p = plant();
+  try {
+    (void)ctl::lqr(p.A, 1e160 * p.B, p.C.transpose() * p.C, MatrixXd::Identity(2, 2));
+    BOOST_FAIL("expected an overflow error");
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what.find("CARE: B R^-1 B^T") != std::string::npos, what);
+    BOOST_TEST(what.find("Schur") == std::string::npos, what);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -269,6 +269,8 @@ CareSolution solve_care(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
         throw;
       }
     }
+    // Named here: an overflowing S would otherwise surface as the ordered Schur form's "M".
+    detail::require_finite_result(care_ref, "B R^-1 B^T (on balanced states)", sb);
     h = detail::hamiltonian(ab, sb, qb);
   }
   try {

@@ -184,7 +184,7 @@ PbhResult pbh_controllability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   PbhResult result;
   result.threshold = detail::require_finite_result(
       stabilisability_ref, "rank threshold tol.rank ||[A B]||_F",
-      tol.rank * std::sqrt(a.squaredNorm() + b.squaredNorm()));
+      tol.rank * std::hypot(a.stableNorm(), b.stableNorm()));
   if (b.cols() > 0) {
     // sigma_min([X, B]) >= sigma_n(B): a B of full row rank well above the threshold passes
     // every mode at once. Otherwise B may be replaced by F = U_r Sigma_r (F F^T = B B^T up to
