@@ -8,6 +8,10 @@
 //     norms times |s|;
 //   time t = c t' (A' = c A, B' = c B): CARE K' = K / c, G' = G, poles times c, H-infinity norm
 //     unchanged, H2 norm times sqrt(c), margin frequencies times c.
+// The cases for lqr_margins, frequency_response, the ZOH functions, the Bryson weights, the CARE
+// alternatives and care_condition_estimate state their own transformations; the last cases
+// scale data towards overflow (1e+-300), where the answer still scales or the message names the
+// public function's inputs.
 // T = diag(1e-4, 1e4)-type scalings (condition 1e8) are the stress: the decisions (PBH,
 // Lyapunov singularity, Hamiltonian axis tests) must not change.
 #include <boost/test/unit_test.hpp>
