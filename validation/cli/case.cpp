@@ -557,7 +557,7 @@ std::string key_reference_markdown(const Schema* only) {
   };
   for (const auto& s : schemas()) {
     if (only && &s != only) continue;
-    md += "## Study `" + s.study + "`: " + s.title + "\n\n";
+    md += "## Study " + s.study + ": " + s.title + "\n\n";
     md += "Thesis: " + s.reference + ". First line of the case file: `study = \"" + s.study + "\"`.\n\n";
     md += "| key | type and domain | unit | default | what |\n|---|---|---|---|---|\n";
     for (const auto& k : s.keys)

@@ -75,7 +75,7 @@ struct Balanced {
   Eigen::VectorXd scale; ///< The diagonal of \f$D\f$.
 };
 
-/// Balancing by scaling only (`dgebal`, `job = 'S'`: no permutation), as `dgeev` does before its
+/// Balancing by scaling only (`dgebal` with job S: no permutation), as `dgeev` does before its
 /// QR iteration. \throws walters::domain_error, lapack_error.
 [[nodiscard]] Balanced balance(const Eigen::MatrixXd& a);
 
