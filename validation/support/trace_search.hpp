@@ -236,6 +236,10 @@ inline void enumerate(Trace& t, const TracedComputation& f, const std::vector<Mo
 inline std::uint64_t hash_values(const std::vector<double>& v) {
   std::uint64_t h = 1469598103934665603ull;
   for (double x : v) {
+    if (!std::isfinite(x)) { // every non-finite reading is one reading (no integer conversion of NaN or inf)
+      h = (h ^ 0x7ff8000000000000ull) * 1099511628211ull;
+      continue;
+    }
     // Quantised to about 12 significant figures, so that readings equal up to rounding of the
     // arithmetic are one reading.
     const double q = x == 0.0 ? 0.0 : std::round(x / std::pow(10.0, std::floor(std::log10(std::abs(x))) - 11));
