@@ -13,6 +13,9 @@ option(WALTERS_BUILD_TESTS "Build unit tests, derivation checks and validation c
 option(WALTERS_BUILD_VALIDATION "Build the validation programs and the audit runner" ON)
 option(WALTERS_BUILD_BENCHMARKS "Build Google Benchmark programs (if the library is found)" ON)
 option(WALTERS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(WALTERS_SANITIZE_TESTS
+       "Also build a sanitized copy of the library (walters_sanitized, ASan + UBSan) and run the unit tests and derivation checks, sanitized, against it"
+       OFF)
 set(WALTERS_AUDIT_DIR "${PROJECT_BINARY_DIR}/audit" CACHE PATH
     "Where the audit runner writes audit.json, audit.md and figures/")
 

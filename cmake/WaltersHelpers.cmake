@@ -5,14 +5,29 @@
 function(walters_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(WALTERS_SANITIZE)
-    # GCC 12 reports -Wmaybe-uninitialized false positives inside libstdc++ (std::regex,
-    # std::function) once ASan instruments the code; they are not in the project's code.
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=undefined
-                                             $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    walters_set_sanitizers(${target})
   endif()
 endfunction()
+
+# walters_set_sanitizers(<target>): AddressSanitizer + UndefinedBehaviorSanitizer. Every UBSan
+# check stops the program, except that pointer-overflow is recoverable so that
+# cmake/sanitizers/ubsan.supp can exempt Eigen's empty blocks (and nothing else: the tests run
+# with halt_on_error=1, so any unsuppressed report still stops them).
+# GCC 12 reports -Wmaybe-uninitialized false positives inside libstdc++ (std::regex,
+# std::function) once ASan instruments the code; they are not in the project's code.
+function(walters_set_sanitizers target)
+  target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                           -fno-sanitize-recover=undefined -fsanitize-recover=pointer-overflow
+                                           $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+endfunction()
+
+# The sanitizers' run-time options for the tests of a sanitized build (WALTERS_SANITIZE, or the
+# sanitized unit tests of WALTERS_SANITIZE_TESTS): stack traces, stop at the first report, leaks
+# checked, and the suppressions of third-party code in cmake/sanitizers/.
+set(WALTERS_SANITIZER_TEST_ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=1:suppressions=${CMAKE_CURRENT_LIST_DIR}/sanitizers/asan.supp"
+    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=${CMAKE_CURRENT_LIST_DIR}/sanitizers/ubsan.supp")
 
 # walters_add_boost_test(<target> <source> <test name> <label>): one Boost.Test program
 # (shared-library variant, via walters_test_support) registered with ctest.
@@ -78,6 +93,9 @@ int main(int argc, char* argv[]) { return boost::unit_test::unit_test_main(&walt
   target_precompile_headers(${target} REUSE_FROM walters_test_pch)
   walters_set_warnings(${target})
   walters_set_test_optimisation(${target})
+  if(WALTERS_SANITIZE_TESTS AND NOT WALTERS_SANITIZE)
+    walters_set_sanitizers(${target})
+  endif()
   foreach(source IN LISTS ARGN)
     get_filename_component(stem "${source}" NAME_WE)
     file(STRINGS "${source}" opened REGEX "^BOOST_AUTO_TEST_SUITE\\(${stem}\\)")
@@ -88,6 +106,10 @@ int main(int argc, char* argv[]) { return boost::unit_test::unit_test_main(&walt
     add_test(NAME ${prefix}.${stem}
              COMMAND ${target} --run_test=${stem} --log_level=message --report_level=short)
     set_tests_properties(${prefix}.${stem} PROPERTIES LABELS ${label})
+    if(WALTERS_SANITIZE OR WALTERS_SANITIZE_TESTS)
+      set_property(TEST ${prefix}.${stem} APPEND PROPERTY ENVIRONMENT ${WALTERS_SANITIZER_TEST_ENVIRONMENT})
+      set_property(TEST ${prefix}.${stem} APPEND PROPERTY LABELS sanitized)
+    endif()
   endforeach()
 endfunction()
 

@@ -7,7 +7,13 @@
 add_library(walters_test_support INTERFACE)
 target_include_directories(walters_test_support INTERFACE
   "${CMAKE_CURRENT_SOURCE_DIR}/support" "${PROJECT_SOURCE_DIR}/validation/support")
-target_link_libraries(walters_test_support INTERFACE walters Boost::unit_test_framework)
+# With WALTERS_SANITIZE_TESTS the tests link the sanitized copy of the library and are
+# sanitized themselves (cmake/WaltersHelpers.cmake); the examples below keep `walters`.
+if(WALTERS_SANITIZE_TESTS AND NOT WALTERS_SANITIZE)
+  target_link_libraries(walters_test_support INTERFACE walters_sanitized Boost::unit_test_framework)
+else()
+  target_link_libraries(walters_test_support INTERFACE walters Boost::unit_test_framework)
+endif()
 target_compile_definitions(walters_test_support INTERFACE
   BOOST_TEST_DYN_LINK WALTERS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -19,6 +25,9 @@ target_precompile_headers(walters_test_pch PRIVATE <boost/test/unit_test.hpp> <E
   <cmath> <complex> <numbers> <random> <string> <vector> <limits> <algorithm>)
 walters_set_warnings(walters_test_pch)
 walters_set_test_optimisation(walters_test_pch)
+if(WALTERS_SANITIZE_TESTS AND NOT WALTERS_SANITIZE)
+  walters_set_sanitizers(walters_test_pch)
+endif()
 
 file(GLOB WALTERS_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp")
 set(topics "")

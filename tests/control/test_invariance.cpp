@@ -30,6 +30,7 @@
 #include "walters/control/frequency_response.hpp"
 #include "walters/control/lqr_margins.hpp"
 #include "walters/control/time_response.hpp"
+#include "walters/control/stabilisability.hpp"
 
 #include <cmath>
 #include <complex>
@@ -88,6 +89,31 @@ Scaled scaled(const Plant& p, const MatrixXd& t) {
   return {t.inverse() * p.A * t, t.inverse() * p.B, p.C * t, t};
 }
 } // namespace
+
+// The public PBH tests decide on balanced data: a controllable, observable pair stays so under
+// the stress similarity, and a pair with an uncontrollable (unobservable) mode keeps exactly
+// that mode as failing (expected: rank[A - lambda I, B] is invariant under x = T x').
+BOOST_AUTO_TEST_CASE(pbh_tests_under_similarity) {
+  const Plant p = plant();
+  Plant q = p; // states 2, 3 decoupled from 0, 1, not driven by u and not seen by y = x_0
+  q.A(3, 0) = 0.0;
+  q.A(1, 2) = 0.0;
+  q.B.row(2).setZero();
+  q.B.row(3).setZero();
+  q.C = (MatrixXd(1, 4) << 1, 0, 0, 0).finished();
+  for (const MatrixXd& t : {MatrixXd(MatrixXd::Identity(4, 4)), stress_t(4), random_t(4, 7)}) {
+    const Scaled sp = scaled(p, t), sq = scaled(q, t);
+    BOOST_TEST(ctl::pbh_controllability(sp.A, sp.B, false).passed);
+    BOOST_TEST(ctl::pbh_observability(sp.A, sp.C, false).passed);
+    const ctl::PbhResult cq = ctl::pbh_controllability(sq.A, sq.B, false);
+    BOOST_TEST(!cq.passed);
+    BOOST_TEST(cq.failing.size() == 2u); // the pair -0.25 +- 5j of the 2-3 block
+    const ctl::PbhResult oq = ctl::pbh_observability(sq.A, sq.C, false);
+    BOOST_TEST(!oq.passed);
+    BOOST_TEST(oq.failing.size() == 2u);
+    for (const ctl::PbhMode& m : cq.failing) BOOST_TEST(std::abs(std::abs(m.eigenvalue.imag()) - std::sqrt(25.0 - 0.0625)) < 1e-9);
+  }
+}
 
 BOOST_AUTO_TEST_CASE(lqr_under_similarity_input_scaling_and_time_unit) {
   const Plant p = plant();

@@ -1,5 +1,6 @@
 #include "walters/control/stabilisability.hpp"
 
+#include "balance.hpp"
 #include "validate.hpp"
 
 #include "walters/linalg/lapack.hpp"
@@ -170,16 +171,21 @@ PbhResult compressed(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, bool on
 }
 } // namespace
 
-PbhResult pbh_controllability(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+PbhResult pbh_controllability(const Eigen::MatrixXd& a_in, const Eigen::MatrixXd& b_in,
                               bool only_unstable, const PbhTolerance& tol) {
-  detail::require_nonempty_square(stabilisability_ref, "A", a);
-  if (b.rows() != a.rows())
+  detail::require_nonempty_square(stabilisability_ref, "A", a_in);
+  if (b_in.rows() != a_in.rows())
     throw dimension_error(stabilisability_ref, "mismatched shapes",
-                          "B must have " + std::to_string(a.rows()) + " rows, got " +
-                              detail::shape(b));
-  detail::require_finite(stabilisability_ref, "A", a);
-  detail::require_finite(stabilisability_ref, "B", b);
+                          "B must have " + std::to_string(a_in.rows()) + " rows, got " +
+                              detail::shape(b_in));
+  detail::require_finite(stabilisability_ref, "A", a_in);
+  detail::require_finite(stabilisability_ref, "B", b_in);
   detail::require_pbh_tolerance(stabilisability_ref, "tol", tol.rank, tol.stability);
+  // Decided on the balanced pair (D^-1 A D, D^-1 B), D diagonal with powers of two: the rank
+  // test then does not depend on the units of the states (issue 22).
+  const Eigen::VectorXd d = detail::state_balance(a_in, b_in, Eigen::MatrixXd(0, a_in.rows()));
+  const Eigen::MatrixXd a = detail::balance_similarity(a_in, d);
+  const Eigen::MatrixXd b = d.cwiseInverse().asDiagonal() * b_in;
   const Eigen::Index n = a.rows();
   PbhResult result;
   result.threshold = detail::require_finite_result(

@@ -25,6 +25,18 @@ lapack_error::lapack_error(std::string_view routine, int info, std::string_view 
 
 namespace {
 
+// A column-major copy of `a` followed by one spare column of zeros (at least 8 elements). The
+// Haswell zgemv_n kernel of OpenBLAS 0.3.21 (Debian 12) reads past the last column of the matrix
+// it is given (OpenBLAS issue #4013); zgebrd, inside zgesdd, calls it on trailing blocks of the
+// matrix, so without the spare column the read can cross into an unmapped page (seen as a SEGV
+// under AddressSanitizer in the H-infinity tests). The spare column is never referenced by LAPACK.
+std::vector<std::complex<double>> padded_copy(const Eigen::MatrixXcd& a) {
+  const std::size_t m = static_cast<std::size_t>(a.rows()), n = static_cast<std::size_t>(a.cols());
+  std::vector<std::complex<double>> w(m * n + std::max<std::size_t>(m, 8));
+  Eigen::Map<Eigen::MatrixXcd>(w.data(), a.rows(), a.cols()) = a;
+  return w;
+}
+
 std::string where(Eigen::Index i, Eigen::Index j) {
   return "(" + std::to_string(i) + ", " + std::to_string(j) + ")";
 }
@@ -165,8 +177,8 @@ Eigen::VectorXd singular_values(const Eigen::MatrixXd& a) {
 Eigen::VectorXd complex_singular_values(const Eigen::MatrixXcd& a) {
   require_finite("linalg::complex_singular_values", "A", a);
   if (a.size() == 0) return Eigen::VectorXd(0);
-  Eigen::MatrixXcd w = a;
   const lapack_int m = as_int(a.rows()), n = as_int(a.cols());
+  std::vector<std::complex<double>> w = padded_copy(a);
   Eigen::VectorXd s(std::min(m, n));
   const lapack_int info =
       LAPACKE_zgesdd(LAPACK_COL_MAJOR, 'N', m, n, w.data(), m, s.data(), nullptr, 1, nullptr, 1);

@@ -40,6 +40,9 @@ struct PbhResult {
 
 /// PBH test of \f$(A, B)\f$: every mode (all modes, or only the not asymptotically stable
 /// ones when `only_unstable`) must satisfy \f$\operatorname{rank}[A-\lambda I,\;B] = n\f$.
+/// The test runs on the balanced pair \f$(D^{-1}AD,\;D^{-1}B)\f$, \f$D\f$ diagonal with
+/// powers of two, so its verdict does not depend on the units of the states; `threshold` and
+/// each mode's `sigma_min` are those of the balanced pair.
 ///
 /// \thesiseq{3.3.3-care}
 ///
