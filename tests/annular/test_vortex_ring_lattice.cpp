@@ -36,6 +36,19 @@ BOOST_AUTO_TEST_CASE(one_chordwise_panel_is_weissingers_three_quarter_chord_meth
                    an::alternate_lift_curve_slope(ar), tt::tolerance(0.03));
 }
 
+BOOST_AUTO_TEST_CASE(centre_of_pressure_limits) {
+  // One chordwise panel: the only bound segment lies at the quarter chord, so x_cp/c = 1/4 to
+  // round-off. Two-dimensional limit (AR = 40): the lumped-vortex lattice of a flat plate puts the
+  // lift at the quarter chord for any panel count (thin-aerofoil theory), so within 1 % of 1/4.
+  BOOST_TEST(an::solve_vortex_ring_lattice(2.6, 1, 32).chordwise_centre == 0.25, tt::tolerance(1e-12));
+  BOOST_TEST(an::solve_vortex_ring_lattice(40.0, 8, 32).chordwise_centre == 0.25, tt::tolerance(0.01));
+  // Low aspect ratio: the loading moves forward of the quarter chord, as on planar wings of
+  // low AR (slender-wing theory puts the lift at the leading edge of a constant-span wing).
+  const double low = an::solve_vortex_ring_lattice(0.5, 8, 32).chordwise_centre;
+  BOOST_TEST(low < 0.25);
+  BOOST_TEST(low > 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(converges_with_panel_refinement) {
   // Successive differences shrink under refinement in either direction.
   const double c1 = an::solve_vortex_ring_lattice(1.0, 1, 24).lift_curve_slope;

@@ -5,7 +5,7 @@ find_package(CLI11 2 REQUIRED)
 
 set(WALTERS_CASES_DIR "${PROJECT_SOURCE_DIR}/validation/cases") # also a definition of walters_audit_support
 find_package(Threads REQUIRED)
-add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp
+add_library(walters_case STATIC case.cpp study.cpp lifting_surfaces.cpp maglev_aero.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp
                                 maglev_study.cpp output_folder.cpp sweep.cpp run_writer.cpp)
 target_include_directories(walters_case PUBLIC .)
 target_link_libraries(walters_case PUBLIC walters walters_audit_support tomlplusplus::tomlplusplus Threads::Threads)

@@ -231,7 +231,7 @@ std::string Key::rule() const {
 }
 
 Key number(std::string name, std::string unit, Range range, std::optional<double> fallback, std::string doc) {
-  Key k{std::move(name), Type::number, std::move(unit), range, {}, std::nullopt, std::move(doc), 1};
+  Key k{std::move(name), Type::number, std::move(unit), range, {}, std::nullopt, std::move(doc), 1, {}};
   if (fallback) {
     Value v;
     v.type = Type::number;
@@ -243,7 +243,7 @@ Key number(std::string name, std::string unit, Range range, std::optional<double
 }
 
 Key integer(std::string name, Range range, std::optional<std::int64_t> fallback, std::string doc) {
-  Key k{std::move(name), Type::integer, "-", range, {}, std::nullopt, std::move(doc), 1};
+  Key k{std::move(name), Type::integer, "-", range, {}, std::nullopt, std::move(doc), 1, {}};
   if (fallback) {
     Value v;
     v.type = Type::integer;
@@ -255,7 +255,7 @@ Key integer(std::string name, Range range, std::optional<std::int64_t> fallback,
 }
 
 Key text(std::string name, std::vector<std::string> choices, std::optional<std::string> fallback, std::string doc) {
-  Key k{std::move(name), Type::text, "", {}, std::move(choices), std::nullopt, std::move(doc), 1};
+  Key k{std::move(name), Type::text, "", {}, std::move(choices), std::nullopt, std::move(doc), 1, {}};
   if (fallback) {
     Value v;
     v.type = Type::text;
@@ -268,7 +268,7 @@ Key text(std::string name, std::vector<std::string> choices, std::optional<std::
 
 Key number_list(std::string name, std::string unit, Range range, std::optional<std::vector<double>> fallback,
                 std::string doc) {
-  Key k{std::move(name), Type::number_list, std::move(unit), range, {}, std::nullopt, std::move(doc), 1};
+  Key k{std::move(name), Type::number_list, std::move(unit), range, {}, std::nullopt, std::move(doc), 1, {}};
   if (fallback) {
     Value v;
     v.type = Type::number_list;
@@ -546,6 +546,11 @@ const Schema* find_schema(const std::string& study) {
   for (const auto& s : schemas())
     if (s.study == study) return &s;
   return nullptr;
+}
+
+Key acting_with(Key k, std::string acts_with) {
+  k.acts_with = std::move(acts_with);
+  return k;
 }
 
 std::string key_reference_markdown(const Schema* only) {

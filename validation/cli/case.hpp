@@ -66,6 +66,9 @@ struct Key {
   std::optional<Value> fallback;     ///< default; absent = required
   std::string doc;                   ///< what it is, with the thesis reference
   std::size_t min_items = 1;         ///< number_list: fewest elements
+  /// A "KEY=VALUE" override under which the key acts (empty: it always acts), e.g. the panel
+  /// counts of a lattice act only under aero.model = "vortex-lattice" (the every-key test sets it).
+  std::string acts_with;
   [[nodiscard]] std::string type_name() const;
   [[nodiscard]] std::string rule() const; ///< type and domain in words
 };
@@ -75,6 +78,8 @@ Key integer(std::string name, Range range, std::optional<std::int64_t> fallback,
 Key text(std::string name, std::vector<std::string> choices, std::optional<std::string> fallback, std::string doc);
 Key number_list(std::string name, std::string unit, Range range, std::optional<std::vector<double>> fallback,
                 std::string doc);
+/// The key `k` acting only under the override `acts_with` ("KEY=VALUE", see Key::acts_with).
+Key acting_with(Key k, std::string acts_with);
 
 class Case;
 

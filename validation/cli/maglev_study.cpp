@@ -3,6 +3,7 @@
 // linear model -> LQR with Bryson maxima -> gains, poles, track-step and frequency responses,
 // and the control-mixing table.
 
+#include "maglev_aero.hpp"
 #include "maglev_case.hpp"
 #include "study.hpp"
 
@@ -139,6 +140,7 @@ Schema maglev_schema() {
                           "length of the track-step response (at most 600 s: the RK4 step follows the fastest pole)"));
   s.keys.push_back(number("response.f_min_hz", "Hz", positive(), 0.01, "lowest frequency of |z/z_T|"));
   s.keys.push_back(number("response.f_max_hz", "Hz", positive(), 10.0, "highest frequency of |z/z_T|"));
+  for (auto& k : maglev_aero_keys()) s.keys.push_back(std::move(k));
   s.results = {
       {"state_order", "-", "[z, w, theta, q] or [z, w, theta, q, delta, nu]"},
       {"controls", "-", "[alpha_z, alpha_p] or [alpha_z, alpha_p, alpha_B]"},
@@ -162,6 +164,11 @@ Schema maglev_schema() {
       {"designs", "Hz", "flexible model only: lqr and robust (the output-feedback H-infinity design robust over f in [0.75, 2.5] Hz, sensors z, theta, q, q + nu: controller (A, B, C, D), uncertainty_channel_hinf_norm), each with stable_f_interval_Hz, the exact interval of f around design.bending_frequency_hz on which the loop is stable at the case's trim, [lower, upper] (null = unbounded; 0 = stable down to f = 0)"},
       {"track_step", "ft, rad", "peak |z - z_T| and the final z, theta (and delta) of the linear closed-loop step"},
       {"control_mixing", "-", "surface angles per control angle (6 x 5, Section 5.1.3)"},
+      {"aero_model", "-, 1/rad, ft^2",
+       "model, the lumped lift_slope_per_rad used, its scale on vehicle.lift_slope_per_rad, vortex_lattice_panels and "
+       "per surface (empty for empirical): name, area_ft2, aspect_ratio, CLa_eq3_1_per_rad, CLa_lifting_line_per_rad, "
+       "y0_over_s_lifting_line, CLa_vortex_lattice_per_rad, y_cp_over_s_vortex_lattice, x_cp_over_chord_vortex_lattice "
+       "(extrapolated) and CLa_vortex_lattice_finest_per_rad (the lattice at the case's panels)"},
   };
   s.cross_check = [](const Case& c) {
     std::vector<std::string> p;
@@ -172,6 +179,7 @@ Schema maglev_schema() {
       p.push_back(c.where("vehicle.cg_depth_ft") + " must be < vehicle.magnetic_height_ft = " +
                   num(c.num("vehicle.magnetic_height_ft")) + " (the centre of gravity above the track), got " +
                   num(c.num("vehicle.cg_depth_ft")));
+    for (auto& q : maglev_aero_checks(c)) p.push_back(std::move(q));
     return p;
   };
   return s;
@@ -199,7 +207,8 @@ Outcome run_maglev(const Case& c) {
   p.wing_area = v.at("wing_area");
   p.wing_arm = v.at("wing_arm");
   p.roll_arm = v.at("roll_arm");
-  p.lift_slope = v.at("lift_slope");
+  const MaglevAero aero = maglev_aero(c, v.at("lift_slope"));
+  p.lift_slope = v.at("lift_slope") * aero.scale;
   p.body_side_area = v.at("body_side_area");
   p.body_lift_slope = v.at("body_lift_slope");
   p.body_arm = v.at("body_arm");
@@ -354,6 +363,7 @@ Outcome run_maglev(const Case& c) {
 
   const Eigen::MatrixXd mix = mg::surface_from_control_matrix();
   r["control_mixing"] = rows_json(mix);
+  r["aero_model"] = aero.json;
 
   o.summary = {{"open_loop_max_real_part", "1/s", open.real().maxCoeff()},
                {"closed_loop_max_real_part", "1/s", poles.real().maxCoeff()},
@@ -365,6 +375,7 @@ Outcome run_maglev(const Case& c) {
     o.summary.push_back({"open_loop_" + m.name + "_damping", "-", m.damping});
   }
   std::string& md = o.report;
+  md += aero.markdown;
   md += "### Open-loop modes (no control)\n\n";
   md += open_loop_markdown(modes, flexible ? "heave (z, w), pitch (θ, q) and bending (δ, ν) subsystems"
                                            : "heave (z, w) and pitch (θ, q) subsystems", "");

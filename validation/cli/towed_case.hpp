@@ -3,6 +3,7 @@
 // by the `walters` command and by the validation programs towed_vehicle and towed_control.
 
 #include "case.hpp"
+#include "lifting_surfaces.hpp"
 
 #include "walters/towed/derivatives.hpp"
 #include "walters/towed/modal_control.hpp"
@@ -21,6 +22,8 @@ struct TowedCase {
   std::vector<double> table_k;      ///< stiffnesses of the flexible-mode table, N m
   double omega_min{}, omega_max{};  ///< gust-response grid, rad/s
   int omega_points{};
+  AeroModel aero_model = AeroModel::empirical; ///< aero.model
+  RingPanels ring_panels;                      ///< aero.ring_lattice.*
 };
 
 TowedCase towed_case(const Case& c);

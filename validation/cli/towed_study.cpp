@@ -17,6 +17,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <tuple>
 
 namespace walters::cli {
 
@@ -68,6 +69,18 @@ Schema towed_schema() {
       number("gust_response.omega_min_rad_s", "rad/s", positive(), 0.1, "lowest frequency of the gust response"),
       number("gust_response.omega_max_rad_s", "rad/s", positive(), 1000.0, "highest frequency of the gust response"),
       integer("gust_response.points", {2.0, 100000.0, false, false}, 500, "log-spaced frequencies of the gust response"),
+      text("aero.model", aero_model_names(), "empirical",
+           "lift-curve slopes and centres of pressure of the two rings (Section 6.2): empirical, the thesis's (Eq. (3.59), "
+           "each ring's lift at its centre, the arms l and l_F); lifting-line, the same (Eq. (3.59) is the thesis's ring "
+           "lifting line); vortex-lattice, the ring lattice's slope and chordwise centre of pressure for these rings"),
+      acting_with(integer("aero.ring_lattice.chordwise", {1.0, 24.0, false, false}, 12,
+                          "chordwise panels of the ring lattice (used by aero.model = vortex-lattice; the convergence "
+                          "check reruns at half the counts)"),
+                  "aero.model=\"vortex-lattice\""),
+      acting_with(integer("aero.ring_lattice.round", {8.0, 192.0, false, false}, 96,
+                          "facets round each ring, a multiple of 4, chordwise x round at most 2304 (used by aero.model = "
+                          "vortex-lattice)"),
+                  "aero.model=\"vortex-lattice\""),
   };
   s.results = {
       {"A", "SI (Eq. 3.75)", "system matrix, rows in state order (u, w, theta, q, delta, nu)"},
@@ -93,6 +106,12 @@ Schema towed_schema() {
        "body (u, w, theta, q: slow_rigid, short_period) and the bending deflection (delta, nu: bending), "
        "independent of any weight and unit; a real root is its own mode (NAME_divergence or NAME_subsidence)"},
       {"open_loop_stable", "-", "whether every open-loop pole has a negative real part"},
+      {"aero_model", "-, 1/rad, m",
+       "the aerodynamic model used (model) and, per ring (aft_ring, fore_ring), its lift-curve slope CLa_per_rad on its "
+       "own area, its chordwise centre of pressure centre_of_pressure_over_chord (x_cp/c from the leading edge; 0.5, the "
+       "ring centre, for the thesis's models) and the lift arm lift_arm_m about the c.g. used in the lift derivatives; "
+       "lattice: null, or the panels, the coarser_panels of the convergence check and each ring's slope and centre "
+       "there (aft_ring_coarser, fore_ring_coarser)"},
       {"gust_peaks", "dB, rad/s",
        "true maximum of |w/w_F| over [omega_min, omega_max] (refined between grid points) with its frequency, "
        "for open_loop (null when the open loop is unstable: no steady response), eta_only and eta_and_xi; "
@@ -112,6 +131,14 @@ Schema towed_schema() {
     if (c.num("mass.aft_body_kg") >= c.num("mass.vehicle_kg"))
       p.push_back(c.where("mass.aft_body_kg") + " must be < mass.vehicle_kg = " + num(c.num("mass.vehicle_kg")) +
                   " (the aft body is part of the vehicle), got " + num(c.num("mass.aft_body_kg")));
+    const std::int64_t round = c.integer("aero.ring_lattice.round"), chordwise = c.integer("aero.ring_lattice.chordwise");
+    if (round % 4 != 0)
+      p.push_back(c.where("aero.ring_lattice.round") + " must be a multiple of 4 (a lattice symmetric about both planes), got " +
+                  std::to_string(round));
+    if (round * chordwise > 2304)
+      p.push_back(c.where("aero.ring_lattice.round") + " must give chordwise x round <= 2304 panels (the solve grows as the "
+                  "cube of the count), got " + std::to_string(chordwise) + " x " + std::to_string(round) + " = " +
+                  std::to_string(chordwise * round));
     if (c.num("gust_response.omega_max_rad_s") <= c.num("gust_response.omega_min_rad_s"))
       p.push_back(c.where("gust_response.omega_max_rad_s") + " must be > gust_response.omega_min_rad_s = " +
                   num(c.num("gust_response.omega_min_rad_s")) + ", got " + num(c.num("gust_response.omega_max_rad_s")));
@@ -138,6 +165,8 @@ TowedCase towed_case(const Case& c) {
   t.omega_min = c.num("gust_response.omega_min_rad_s");
   t.omega_max = c.num("gust_response.omega_max_rad_s");
   t.omega_points = static_cast<int>(c.integer("gust_response.points"));
+  t.aero_model = parse_aero_model(c.text("aero.model"));
+  t.ring_panels = {static_cast<int>(c.integer("aero.ring_lattice.chordwise")), static_cast<int>(c.integer("aero.ring_lattice.round"))};
   return t;
 }
 
@@ -317,7 +346,8 @@ Outcome run_towed(const Case& c) {
   Outcome o;
   auto& r = o.result;
   const double dcm = thin_aerofoil_flap_moment_slope(t.flap_chord_ratio);
-  const TowedAerodynamics a = stability_derivatives(t.geometry, t.flight, dcm);
+  const TowedModel tm = towed_model(t.geometry, t.flight, dcm, t.aero_model, t.ring_panels);
+  const TowedAerodynamics& a = tm.aero;
   const SteadyFlight sf{t.flight.u0, t.flight.L_v, a.D_v};
   const StateSpace s = towed_state_space(t.body, sf, a.d, t.k);
 
@@ -341,6 +371,25 @@ Outcome run_towed(const Case& c) {
                        {"CD_alpha_per_rad", a.drag_slope},
                        {"CL_eta_per_rad", a.control_slope},
                        {"dCm_dxi_per_rad", dcm}};
+  {
+    auto ring = [](const RingAero& ra, double arm) {
+      return nlohmann::ordered_json{{"CLa_per_rad", ra.slope}, {"centre_of_pressure_over_chord", ra.centre}, {"lift_arm_m", arm}};
+    };
+    nlohmann::ordered_json lattice; // null unless the lattice is used
+    if (tm.aft.lattice) {
+      auto coarse = [](const RingAero& ra) {
+        return nlohmann::ordered_json{{"CLa_per_rad", ra.coarse_slope}, {"centre_of_pressure_over_chord", ra.coarse_centre}};
+      };
+      lattice = {{"panels", {tm.aft.panels.chordwise, tm.aft.panels.round}},
+                 {"coarser_panels", {tm.aft.coarse.chordwise, tm.aft.coarse.round}},
+                 {"aft_ring_coarser", coarse(tm.aft)},
+                 {"fore_ring_coarser", coarse(tm.fore)}};
+    }
+    r["aero_model"] = {{"model", aero_model_name(t.aero_model)},
+                       {"aft_ring", ring(tm.aft, tm.arm_aft)},
+                       {"fore_ring", ring(tm.fore, tm.arm_fore)},
+                       {"lattice", lattice}};
+  }
   r["derivatives"] = {{"X_u", a.d.X_u},     {"X_w", a.d.X_w},       {"Z_u", a.d.Z_u},     {"Z_w", a.d.Z_w},
                       {"Z_delta", a.d.Z_delta}, {"M_w", a.d.M_w},   {"M_q", a.d.M_q},     {"M_delta", a.d.M_delta},
                       {"M_nu", a.d.M_nu},   {"M_eta", a.d.M_eta},   {"M_xi", a.d.M_xi},   {"M_Aw", a.d.M_Aw},
@@ -475,6 +524,20 @@ Outcome run_towed(const Case& c) {
   md += "| dC_M/dξ (thin aerofoil, E = " + num(t.flap_chord_ratio) + ") | " + num(dcm) + " | 1/rad |\n";
   md += "| rigid short period λ | " + pole_text(lam) + " | 1/s |\n";
   md += "| k = ω_d² B_A | " + num(spring_stiffness(lam.imag(), t.body.B_A)) + " | N m |\n\n";
+  md += "### Aerodynamic model: " + aero_model_name(t.aero_model) + "\n\n| ring | C_Lα (1/rad) | x_cp/c | lift arm (m) |" +
+        (tm.aft.lattice ? " C_Lα at " + std::to_string(tm.aft.coarse.chordwise) + " × " + std::to_string(tm.aft.coarse.round) +
+                              " panels | x_cp/c there |\n|---|---|---|---|---|---|\n"
+                        : std::string("\n|---|---|---|---|\n"));
+  for (const auto& [name, ra, arm] : {std::tuple<std::string, const RingAero*, double>{"aft", &tm.aft, tm.arm_aft},
+                                      {"fore", &tm.fore, tm.arm_fore}}) {
+    md += "| " + name + " | " + num(ra->slope) + " | " + num(ra->centre, 4) + " | " + num(arm) + " |";
+    if (ra->lattice) md += " " + num(ra->coarse_slope) + " | " + num(ra->coarse_centre, 4) + " |";
+    md += "\n";
+  }
+  md += tm.aft.lattice ? "\nRing lattice " + std::to_string(tm.aft.panels.chordwise) + " × " + std::to_string(tm.aft.panels.round) +
+                             " panels (chordwise × round); each ring's lift acts at its centre of pressure, so the lift arms "
+                             "move from l and l_F by (x_cp/c − 1/2) c.\n\n"
+                       : std::string("\nEq. (3.59) slopes; each ring's lift at its centre (the thesis's arms l and l_F).\n\n");
   md += "### Linear model, Eq. (3.75), k = " + num(t.k) + " N m\n\nA:\n\n" + markdown_matrix(s.A, states, states);
   md += "\nB:\n\n" + markdown_matrix(s.B, states, {"η", "ξ"}) + "\nL:\n\n" + markdown_matrix(s.L, states, {"w_F"});
   md += "\n### Open loop (no control), k = " + num(t.k) + " N m\n\n";

@@ -137,14 +137,14 @@ int main(int argc, char** argv) {
   {
     const bool ok = rejects([] { (void)aero_model::parse("vortex_lattice"); }, "aero.model") &&
                     rejects([] { (void)aero_model::parse(""); }, "aero.model") &&
-                    rejects([] { aero_model::validate({Model::vortex_lattice, 0, 96}); }, "aero.ring_chordwise") &&
-                    rejects([] { aero_model::validate({Model::vortex_lattice, 12, 98}); }, "aero.ring_round") &&
+                    rejects([] { aero_model::validate({Model::vortex_lattice, 0, 96}); }, "aero.ring_lattice.chordwise") &&
+                    rejects([] { aero_model::validate({Model::vortex_lattice, 12, 98}); }, "aero.ring_lattice.round") &&
                     rejects([] { aero_model::validate({static_cast<Model>(7), 12, 96}); }, "aero.model") &&
                     aero_model::parse("lifting-line") == Model::lifting_line && aero_model::parse("vortex-lattice") == Model::vortex_lattice &&
                     aero_model::parse("empirical") == Model::empirical;
     audit.finding("AO/options/validated", ok, ok ? 1.0 : 0.0, "aero_model::parse",
                   "the three names parse; 'vortex_lattice', '', 0 chordwise panels, 98 facets and an enum value out of range "
-                  "throw std::invalid_argument naming aero.model, aero.ring_chordwise or aero.ring_round",
+                  "throw std::invalid_argument naming aero.model, aero.ring_lattice.chordwise or aero.ring_lattice.round",
                   basis);
   }
   return audit.finish();

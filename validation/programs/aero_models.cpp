@@ -110,7 +110,8 @@ int light_pairs(const MaglevLoop& l) {
   return k;
 }
 
-// Section 5.1.1's conservatism (Table 5.2 claims) with the slopes of model m: the largest
+// Section 5.1.1's conservatism (Table 5.2 claims) with the slopes (and, for the lattice, the
+// spanwise centres of pressure) of model m: the largest
 // |lumped simulation| / |surface| force and moment ratios over the five surfaces of Table 5.2.
 std::array<double, 2> conservatism(const slope_models::Scales& sc, int m) {
   const walters::data::Table t(WALTERS_VALIDATION_DATA_DIR "/table_5_2_inputs.tsv");
@@ -127,8 +128,10 @@ std::array<double, 2> conservatism(const slope_models::Scales& sc, int m) {
   for (int n : {1, 2, 3, 4, 6}) {
     const int roll_sign = n == 2 ? 1 : n == 3 ? -1 : 0;
     const auto lumped = mg::lumped_surface_contribution(sim, n, alpha);
+    // The roll arm l2 = (y0/s) s: Table 5.1's lifting-line y0/s, or the lattice's spanwise centre of pressure.
+    const double y0 = m == 2 ? sc.surface.at(n).y_cp_lattice : y0_over_s;
     const auto real = mg::surface_contribution(sim.density, sim.speed, surface.at(n).area, sc.surface_slope.at(n)[mi], p.at("l1"),
-                                               y0_over_s * surface.at(n).span, roll_sign, alpha);
+                                               y0 * surface.at(n).span, roll_sign, alpha);
     worst[0] = std::max(worst[0], std::abs(lumped.force) / std::abs(real.force));
     worst[1] = std::max(worst[1], std::abs(lumped.moment) / std::abs(real.moment));
   }
@@ -310,11 +313,13 @@ int main(int argc, char** argv) {
     const auto sa = ring_slope(ar_aft, models[static_cast<std::size_t>(m)]);
     const auto sf = ring_slope(ar_fore, models[static_cast<std::size_t>(m)]);
     if (m == 2) ratio_aft = sa.value / an::lifting_line_lift_curve_slope(ar_aft);
-    const auto aero = aero_model::towed_derivatives(in, {model_at(m)}); // the ring lattice at the finest level of ring_levels
+    const auto model = aero_model::towed_model(in, {model_at(m)}); // the ring lattice at the finest level of ring_levels
+    const auto& aero = model.aero; // lattice: each ring's lift at its centre of pressure
     const tw::SteadyFlight flight{in.flight.u0, in.flight.L_v, aero.D_v};
     bool ok = true;
     tnote += models[static_cast<std::size_t>(m)] + ": aft ring " + fmt(sa.value) + " (coarser lattice " + fmt(sa.previous) + "), fore ring " +
-             fmt(sf.value) + " per rad; ";
+             fmt(sf.value) + " per rad; centres of pressure x_cp/c " + fmt(model.aft.centre) + ", " + fmt(model.fore.centre) +
+             ", lift arms " + fmt(model.arm_aft) + ", " + fmt(model.arm_fore) + " m; ";
     towed_ss[m] = tw::towed_state_space(in.body, flight, aero.d, in.k_cases[0]);
     for (double k : in.k_cases) {
       const tw::StateSpace s = tw::towed_state_space(in.body, flight, aero.d, k);
@@ -405,7 +410,7 @@ int main(int argc, char** argv) {
     std::string how;
     if (id == "C5.1.1/simulation-conservative" || id == "C6.1/aerodynamics-adequate")
       how = "largest lumped-simulation / surface ratio, force " + fmt(worst_lattice_ratio[0]) + ", moment " + fmt(worst_lattice_ratio[1]) +
-            " (conservative when both <= 1; the y0/s of Table 5.1 kept)";
+            " (conservative when both <= 1; the roll arm at the lattice's spanwise centre of pressure)";
     else if (id == "C5.1.2/downwash-negligible" || id == "C5.2.2/fore-wing-downwash")
       how = "largest downwash / surface moment ratio " + fmt(downwash_lattice, 3) + " (negligible under 10 %; station y0, z0 as stated)";
     else if (id == "C5.2.1/state-space")

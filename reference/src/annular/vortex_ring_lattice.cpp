@@ -87,11 +87,14 @@ RingLatticeSolution solve_vortex_ring_lattice(double aspect_ratio, int chordwise
 
   // Kutta-Joukowski on the circumferential bound segments, free stream x (linear theory).
   Vec force = Vec::Zero();
+  double moment_le = 0.0; // first moment of the lift about the leading edge, x F_z
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < nt; ++j) {
       const double g = gamma(i * nt + j) - (i > 0 ? gamma((i - 1) * nt + j) : 0.0);
       const Ring& ring = rings[i * nt + j];
-      force += g * Vec::UnitX().cross(ring.corner[1] - ring.corner[0]);
+      const Vec f = g * Vec::UnitX().cross(ring.corner[1] - ring.corner[0]);
+      force += f;
+      moment_le += ring.corner[0].x() * f.z();
     }
   // C_L = F_z / (0.5 * 1 * S), rho = V = 1, S = 2 r c.
   const double q_s = 0.5 * 2.0 * r * c;
@@ -115,8 +118,8 @@ RingLatticeSolution solve_vortex_ring_lattice(double aspect_ratio, int chordwise
     drag -= 0.5 * g[j] * edge.norm() * v.dot(lift_dir);
   }
   const double cdi = drag / q_s;  // per alpha^2
-  const RingLatticeSolution out{nx, nt, cla, force.y() / force.z(), cdi / (cla * cla)};
-  for (const double v : {out.lift_curve_slope, out.side_to_lift_ratio, out.induced_drag_factor})
+  const RingLatticeSolution out{nx, nt, cla, force.y() / force.z(), cdi / (cla * cla), moment_le / (force.z() * c)};
+  for (const double v : {out.lift_curve_slope, out.side_to_lift_ratio, out.induced_drag_factor, out.chordwise_centre})
     walters::detail::finite_result(where, "result (the lattice is singular)", v);
   return out;
 }

@@ -2,7 +2,9 @@
 // perturbed alone (a number by +-5 % or +-0.01, an integer by +-1, a choice to each other
 // choice, a list element by 5 %, a file name to a one-row table in WORK_DIR); the result.json,
 // report and figure data must differ from the unperturbed run's. Keys the case leaves at their
-// default are perturbed too (every key of the schema is resolved in the case).
+// default are perturbed too (every key of the schema is resolved in the case). A key that acts
+// only under another choice (Key::acts_with, e.g. a lattice's panel count under
+// aero.model = "vortex-lattice") is perturbed under that choice, against the run under it.
 //   walters_cli_every_key CASES_DIR WORK_DIR
 
 #include "case.hpp"
@@ -11,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -78,16 +81,22 @@ int main(int argc, char** argv) {
     const fs::path table = fs::absolute(work / "measured.tsv"); // for a file-name key
     std::ofstream(table) << "alpha_deg\tcl\n2\t0.1\n";
     const Case base = load_case(file);
-    const std::string base_fp = fingerprint(run_study(base));
+    std::map<std::string, std::string> base_fp{{"", fingerprint(run_study(base))}}; // by Key::acts_with
     for (const auto& [key, value] : base.values()) {
       const Key* k = schema.find(key);
+      std::vector<Override> with;
+      if (const auto eq = k->acts_with.find('='); eq != std::string::npos)
+        with.push_back({k->acts_with.substr(0, eq), k->acts_with.substr(eq + 1)});
+      if (!base_fp.count(k->acts_with)) base_fp[k->acts_with] = fingerprint(run_study(load_case(file, with)));
       bool acts = false;
-      std::string tried;
+      std::string tried = k->acts_with.empty() ? "" : " (under " + k->acts_with + ")";
       for (const auto& cand : candidates(*k, value, table)) {
         tried += " " + cand;
         try {
-          const Case c = load_case(file, {{key, cand}});
-          if (fingerprint(run_study(c)) != base_fp) {
+          std::vector<Override> set = with;
+          set.push_back({key, cand});
+          const Case c = load_case(file, set);
+          if (fingerprint(run_study(c)) != base_fp.at(k->acts_with)) {
             acts = true;
             break;
           }

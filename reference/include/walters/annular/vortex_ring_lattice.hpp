@@ -27,6 +27,11 @@ struct RingLatticeSolution {
   /// (\f$G_j\f$ the strip circulation, \f$\ell_j\f$ the facet width, \f$\mathbf n_{L,j}\f$ the
   /// direction of its lift). Munk's minimum for a ring is \f$1/(2\pi AR)\f$.
   double induced_drag_factor{};
+  /// Chordwise centre of pressure \f$x_{cp}/c\f$ from the leading edge: the first moment of the
+  /// lift of the circumferential bound segments (at each panel's quarter chord) over the lift.
+  /// One chordwise panel puts it at 1/4 exactly; in the two-dimensional limit (large AR) it tends
+  /// to the thin-aerofoil quarter chord.
+  double chordwise_centre{};
 };
 
 /// Solves the vortex-ring lattice of a ring wing of aspect ratio \f$AR = 2r/c\f$.
@@ -37,7 +42,7 @@ struct RingLatticeSolution {
 /// \param chordwise panels along the chord, 1 … 32.
 /// \param circumferential facets round the ring, 8 … 256, a multiple of 4 (keeps the
 ///        lattice symmetric about both planes).
-/// \return slope and a symmetry diagnostic.
+/// \return slope, centre of pressure, induced-drag factor and a symmetry diagnostic.
 /// \throws walters::domain_error naming Section 3.2.2 on a bad aspect ratio or panel count.
 [[nodiscard]] RingLatticeSolution solve_vortex_ring_lattice(double aspect_ratio, int chordwise,
                                                             int circumferential);
