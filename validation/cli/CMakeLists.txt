@@ -128,6 +128,20 @@ if(WALTERS_BUILD_TESTS)
                    MODE check CASE ${WALTERS_CASES_DIR}/ring_wing.toml ARGS "--set|measured.file=\".\"")
   walters_cli_test(bad.points_too_many 1 "key 'gust_response.points' must be in \\[2, 1e\\+05\\], got 1e\\+08"
                    MODE check CASE ${towed} ARGS "--set|gust_response.points=100000000")
+  # aero.model and the lattices' panel counts (check validates as run does)
+  walters_cli_test(bad.aero_model_name 1 "key 'aero.model' must be one of \"empirical\", \"lifting-line\", \"vortex-lattice\", got \"vortex_lattice\""
+                   MODE check CASE ${towed} ARGS "--set|aero.model=vortex_lattice")
+  walters_cli_test(bad.ring_round_multiple 1 "key 'aero.ring_lattice.round' must be a multiple of 4 .*got 98"
+                   MODE check CASE ${towed} ARGS "--set|aero.ring_lattice.round=98")
+  walters_cli_test(bad.ring_panels_too_many 1 "key 'aero.ring_lattice.round' must give chordwise x round <= 2304 panels .*got 24 x 192 = 4608"
+                   MODE check CASE ${towed} ARGS "--set|aero.ring_lattice.round=192|--set|aero.ring_lattice.chordwise=24")
+  walters_cli_test(bad.vlm_panels 1 "key 'aero.vortex_lattice.chordwise' must be in \\[2, 32\\], got 40"
+                   MODE check CASE ${WALTERS_CASES_DIR}/maglev.toml ARGS "--set|aero.vortex_lattice.chordwise=40")
+  walters_cli_test(bad.surface_taper 1 "key 'aero.surfaces.FVS.tip_chord_ft' must be <= aero.surfaces.FVS.root_chord_ft = 10.2"
+                   MODE check CASE ${WALTERS_CASES_DIR}/maglev.toml ARGS "--set|aero.surfaces.FVS.tip_chord_ft=12")
+  walters_cli_test(good.towed_lattice 0 "valid case of study \"towed\"" MODE check CASE ${towed} ARGS "--set|aero.model=vortex-lattice")
+  walters_cli_test(good.maglev_lattice 0 "valid case of study \"maglev\"" MODE check CASE ${WALTERS_CASES_DIR}/maglev.toml
+                   ARGS "--set|aero.model=vortex-lattice")
   walters_cli_test(bad.tow_arm_removed 1 "unknown key 'mass.tow_arm_c2_m'" MODE check CASE ${towed} ARGS "--set|mass.tow_arm_c2_m=0.1")
   # good runs
   walters_cli_test(good.check 0 "valid case of study \"towed\"" MODE check CASE ${towed})

@@ -89,7 +89,7 @@ RingAero ring_aero(double aspect_ratio, AeroModel m, const RingPanels& panels) {
   r.coarse = coarser(panels);
   if (m != AeroModel::vortex_lattice) {
     r.slope = annular::lifting_line_lift_curve_slope(aspect_ratio);
-    r.centre = 0.5;
+    r.centre = 0.25; // the lifting line's lift (Sections 3.2.1, 3.2.2)
     r.coarse_slope = r.slope;
     r.coarse_centre = r.centre;
     return r;
@@ -120,13 +120,13 @@ TowedModel towed_model(const towed::RingWingGeometry& g, const towed::FlightCond
   const towed::TowedAerodynamics printed_arms = towed::stability_derivatives(g, f, dCm_dxi); // checks g and f
   t.aft = ring_aero(printed_arms.A, m, panels);
   t.fore = ring_aero(printed_arms.A_F, m, panels);
-  t.arm_aft = g.l + (t.aft.centre - 0.5) * g.c;
-  t.arm_fore = g.l_F - (t.fore.centre - 0.5) * g.c_F;
+  t.arm_aft = g.l + (t.aft.centre - 0.25) * g.c;
+  t.arm_fore = g.l_F - (t.fore.centre - 0.25) * g.c_F;
   if (!(t.arm_aft > 0.0))
-    throw std::invalid_argument("aero.model = vortex-lattice: the aft ring's lift arm l + (x_cp/c - 1/2) c must be > 0 "
+    throw std::invalid_argument("aero.model = vortex-lattice: the aft ring's lift arm l + (x_cp/c - 1/4) c must be > 0 "
                                 "(Section 3.3.1 derivatives), got " + show(t.arm_aft) + " m");
   if (!(t.arm_fore > 0.0))
-    throw std::invalid_argument("aero.model = vortex-lattice: the fore ring's lift arm l_F - (x_cp/c_F - 1/2) c_F must be "
+    throw std::invalid_argument("aero.model = vortex-lattice: the fore ring's lift arm l_F - (x_cp/c_F - 1/4) c_F must be "
                                 "> 0 (Section 3.3.1 derivatives), got " + show(t.arm_fore) + " m");
   const double K = towed::polar_induced_drag_factor(printed_arms.A);
   towed::RingWingGeometry at_cp = g;

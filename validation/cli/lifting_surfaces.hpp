@@ -7,7 +7,8 @@
 // programs. Method and choices: derivations/aero_models.md.
 //
 //   empirical       the thesis's models: planforms by Eq. (3.1), rings by Eq. (3.59), each
-//                   ring's lift at its centre (the arms l, l_F of Section 5.2.1);
+//                   ring's lift at the arms l, l_F of Section 5.2.1, read as reaching the ring's
+//                   quarter chord, where its lifting line puts the lift (Sections 3.2.1, 3.2.2);
 //   lifting-line    planforms by the four-station lifting line of Section 3.2.1 (lift location
 //                   Eq. (3.9)); rings as empirical (Eq. (3.59) is the thesis's ring lifting line);
 //   vortex-lattice  planforms by walters::aero::vortex_lattice, rings by
@@ -51,13 +52,14 @@ struct RingAero {
   double coarse_slope{}, coarse_centre{};
 };
 /// The ring of aspect ratio 2r/c under the model (lattices cached per process by AR and panels).
-/// empirical and lifting-line: Eq. (3.59), lift at the ring centre (x_cp/c = 1/2).
+/// empirical and lifting-line: Eq. (3.59), lift at the quarter chord (x_cp/c = 1/4, the lifting line's).
 /// \throws walters::domain_error (Eq. (3.59), Section 3.2.2) or std::invalid_argument (panels).
 RingAero ring_aero(double aspect_ratio, AeroModel m, const RingPanels& panels);
 
 /// The towed vehicle's aerodynamics under a model: the Section 3.3.1 derivatives with the
-/// model's ring slopes, and each ring's lift at its centre of pressure: the lift arms
-/// l' = l + (x_cp/c - 1/2) c (aft) and l_F' = l_F - (x_cp,F/c_F - 1/2) c_F (fore) replace l and
+/// model's ring slopes, and each ring's lift at its centre of pressure. The printed arms l, l_F
+/// are those of the thesis's lift, at the quarter chord of its lifting line; the lift arms
+/// l' = l + (x_cp/c - 1/4) c (aft) and l_F' = l_F - (x_cp,F/c_F - 1/4) c_F (fore) replace l and
 /// l_F in every lift term (M_w, M_q, M_delta, M_nu, M_Aw, M_Aq, M_Adelta, M_Anu); the control
 /// derivatives M_eta, M_xi, M_Axi keep the printed arms (a flap's lift does not act at the
 /// incidence centre of pressure). empirical: exactly walters::towed::stability_derivatives().

@@ -71,8 +71,9 @@ Schema towed_schema() {
       integer("gust_response.points", {2.0, 100000.0, false, false}, 500, "log-spaced frequencies of the gust response"),
       text("aero.model", aero_model_names(), "empirical",
            "lift-curve slopes and centres of pressure of the two rings (Section 6.2): empirical, the thesis's (Eq. (3.59), "
-           "each ring's lift at its centre, the arms l and l_F); lifting-line, the same (Eq. (3.59) is the thesis's ring "
-           "lifting line); vortex-lattice, the ring lattice's slope and chordwise centre of pressure for these rings"),
+           "each ring's lift at the arm l or l_F, read as reaching the quarter chord where the lifting line puts it); "
+           "lifting-line, the same (Eq. (3.59) is the thesis's ring lifting line); vortex-lattice, the ring lattice's slope "
+           "and chordwise centre of pressure x_cp for these rings, the arms moved by (x_cp/c - 1/4) c"),
       acting_with(integer("aero.ring_lattice.chordwise", {1.0, 24.0, false, false}, 12,
                           "chordwise panels of the ring lattice (used by aero.model = vortex-lattice; the convergence "
                           "check reruns at half the counts)"),
@@ -108,8 +109,8 @@ Schema towed_schema() {
       {"open_loop_stable", "-", "whether every open-loop pole has a negative real part"},
       {"aero_model", "-, 1/rad, m",
        "the aerodynamic model used (model) and, per ring (aft_ring, fore_ring), its lift-curve slope CLa_per_rad on its "
-       "own area, its chordwise centre of pressure centre_of_pressure_over_chord (x_cp/c from the leading edge; 0.5, the "
-       "ring centre, for the thesis's models) and the lift arm lift_arm_m about the c.g. used in the lift derivatives; "
+       "own area, its chordwise centre of pressure centre_of_pressure_over_chord (x_cp/c from the leading edge; 0.25, the "
+       "lifting line's quarter chord, for the thesis's models) and the lift arm lift_arm_m about the c.g. used in the lift derivatives; "
        "lattice: null, or the panels, the coarser_panels of the convergence check and each ring's slope and centre "
        "there (aft_ring_coarser, fore_ring_coarser)"},
       {"gust_peaks", "dB, rad/s",
@@ -536,8 +537,8 @@ Outcome run_towed(const Case& c) {
   }
   md += tm.aft.lattice ? "\nRing lattice " + std::to_string(tm.aft.panels.chordwise) + " × " + std::to_string(tm.aft.panels.round) +
                              " panels (chordwise × round); each ring's lift acts at its centre of pressure, so the lift arms "
-                             "move from l and l_F by (x_cp/c − 1/2) c.\n\n"
-                       : std::string("\nEq. (3.59) slopes; each ring's lift at its centre (the thesis's arms l and l_F).\n\n");
+                             "move from l and l_F (the arms of the lifting line's lift, at the quarter chord) by (x_cp/c − 1/4) c.\n\n"
+                       : std::string("\nEq. (3.59) slopes; each ring's lift at the quarter chord, the thesis's arms l and l_F.\n\n");
   md += "### Linear model, Eq. (3.75), k = " + num(t.k) + " N m\n\nA:\n\n" + markdown_matrix(s.A, states, states);
   md += "\nB:\n\n" + markdown_matrix(s.B, states, {"η", "ξ"}) + "\nL:\n\n" + markdown_matrix(s.L, states, {"w_F"});
   md += "\n### Open loop (no control), k = " + num(t.k) + " N m\n\n";

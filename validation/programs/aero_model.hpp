@@ -4,7 +4,7 @@
 // derivatives. The models themselves are those of the `walters` command
 // (validation/cli/lifting_surfaces.hpp), evaluated here for the thesis's vehicles:
 //   empirical       the thesis's: C_La = 4 lumped (Section 5.1.1), rings by Eq. (3.59), each ring's
-//                   lift at its centre;
+//                   lift at the printed arm (the lifting line's quarter chord);
 //   lifting-line    C_La scaled by the four-station lifting line of Section 3.2.1 over Eq. (3.1)
 //                   (area-weighted Table 5.1 slopes); rings as empirical;
 //   vortex-lattice  C_La scaled by the planform lattice over Eq. (3.1); rings by the ring lattice,

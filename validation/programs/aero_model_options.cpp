@@ -8,6 +8,7 @@
 #include "maglev_inputs.hpp"
 #include "towed_inputs.hpp"
 
+#include "walters/annular/vortex_ring_lattice.hpp"
 #include "walters/maglev/maglev_state_space.hpp"
 #include "walters/towed/towed_state_space.hpp"
 
@@ -130,6 +131,33 @@ int main(int argc, char** argv) {
                       "; fore " + fmt(vl.slope_fore / ll.slope_fore) + "; largest change of a towed A, B, L entry " +
                       fmt(ss_change, 3) + " of the largest; the derivatives with the Eq. (3.59) slopes passed in differ from the "
                       "thesis's by " + fmt(same, 2) + " (rounding)",
+                  basis);
+  }
+
+  // The lattice's lift arms: each ring's lift at the lattice's centre of pressure, recomputed here
+  // from an independent lattice solve: M_delta = q S l' a_A gives the aft arm, M_w and M_q the
+  // fore arm (two equations, l_F' solved from M_q), and M_eta keeps the printed arm.
+  {
+    const auto vl = aero_model::towed_model(in, {Model::vortex_lattice});
+    const auto ll = aero_model::towed_model(in, {Model::lifting_line});
+    namespace an = walters::annular;
+    const auto aft = an::solve_vortex_ring_lattice(2.0 * in.geometry.R / in.geometry.c, 12, 96);
+    const auto fore = an::solve_vortex_ring_lattice(2.0 * in.geometry.R_F / in.geometry.c_F, 12, 96);
+    const double arm_aft = in.geometry.l + (aft.chordwise_centre - 0.25) * in.geometry.c;
+    const double arm_fore = in.geometry.l_F - (fore.chordwise_centre - 0.25) * in.geometry.c_F;
+    const auto& a = vl.aero;
+    const double q = 0.5 * in.flight.rho * in.flight.u0 * in.flight.u0, h = 0.5 * in.flight.rho * in.flight.u0;
+    const double from_m_delta = a.d.M_delta / (q * a.S * a.slope_aft);
+    // M_q = -h S l'^2 [a_A + (l_F'/l')^2 (S_F/S) a_F]  ->  l_F'
+    const double from_m_q = std::sqrt((-a.d.M_q / (h * a.S) - from_m_delta * from_m_delta * a.slope_aft) / (a.S_F / a.S * a.slope_fore));
+    const double worst = std::max({std::abs(from_m_delta / arm_aft - 1.0), std::abs(from_m_q / arm_fore - 1.0),
+                                   std::abs(a.d.M_eta / ll.aero.d.M_eta - 1.0), std::abs(a.d.M_xi / ll.aero.d.M_xi - 1.0)});
+    audit.finding("AO/towed/lift-arms-at-centre-of-pressure", worst < 1e-10 && std::abs(arm_aft / in.geometry.l - 1.0) > 1e-4, worst,
+                  "walters::cli::towed_model",
+                  "with the lattice, M_delta gives the aft lift arm " + fmt(from_m_delta) + " m and M_q the fore arm " + fmt(from_m_q) +
+                      " m; an independent ring-lattice solve (12 x 96) puts the centres of pressure at x_cp/c = " + fmt(aft.chordwise_centre) +
+                      " and " + fmt(fore.chordwise_centre) + ", i.e. arms l + (x_cp/c - 1/4) c = " + fmt(arm_aft) + " and l_F - (x_cp/c - 1/4) c_F = " +
+                      fmt(arm_fore) + " m; M_eta and M_xi keep the printed arms. Largest relative difference " + fmt(worst, 2),
                   basis);
   }
 

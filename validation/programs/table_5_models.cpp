@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
     for (int lv : {4, 6, 8, 12, 16, 24, 32}) raw[lv] = raw_level(pf, lv);
     for (int lv : {8, 12, 16, 24, 32}) {
       const Level e = extrapolated(raw.at(lv), raw.at(lv / 2));
-      conv_pf.push_back({static_cast<double>(n), static_cast<double>(lv), static_cast<double>(lv * lv), raw.at(lv).slope, raw.at(lv).y_cp,
+      conv_pf.push_back({static_cast<double>(conv_pf.size() + 1), static_cast<double>(n), static_cast<double>(lv), static_cast<double>(lv * lv), raw.at(lv).slope, raw.at(lv).y_cp,
                          raw.at(lv).x_cp, e.slope, e.y_cp, e.x_cp});
     }
     const Level chosen = extrapolated(raw.at(24), raw.at(12)), next = extrapolated(raw.at(32), raw.at(16));
@@ -174,12 +174,12 @@ int main(int argc, char** argv) {
   audit.figure("aero_convergence_planforms",
                "Planform lattices of the Table 5.1 surfaces against the panel count N x N per half wing: raw, and extrapolated "
                "from N and N/2 (the value used)",
-               {"n", "N", "panels", "C_La raw", "y_cp/s raw", "x_cp/c raw", "C_La extrapolated", "y_cp/s extrapolated",
+               {"row", "n", "N", "panels", "C_La raw", "y_cp/s raw", "x_cp/c raw", "C_La extrapolated", "y_cp/s extrapolated",
                 "x_cp/c extrapolated"},
                conv_pf,
                "set xlabel 'panels per half wing'\nset ylabel 'C_{L{/Symbol a}} (1/rad)'\nset logscale x\nset key bottom right\n"
-               "plot data u 3:($1==1?$4:1/0) w lp t 'FVS raw', '' u 3:($1==1?$7:1/0) w lp t 'FVS extrapolated', "
-               "'' u 3:($1==6?$4:1/0) w lp t 'AHS raw', '' u 3:($1==6?$7:1/0) w lp t 'AHS extrapolated'");
+               "plot data u 4:($2==1?$5:1/0) w lp t 'FVS raw', '' u 4:($2==1?$8:1/0) w lp t 'FVS extrapolated', "
+               "'' u 4:($2==6?$5:1/0) w lp t 'AHS raw', '' u 4:($2==6?$8:1/0) w lp t 'AHS extrapolated'");
   audit.figure("aero_convergence_planforms_chosen",
                "Planform lattices used (N = 24, extrapolated with N = 12) and their change at the next refinement (N = 32 with 16), %",
                {"n", "N", "C_La", "y_cp/s", "x_cp/c", "C_La change (%)", "y_cp/s change (%)", "x_cp/c change (%)"}, chosen_pf,
@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
     std::vector<walters::annular::RingLatticeSolution> s;
     for (const auto& lv : ring_levels) {
       s.push_back(walters::annular::solve_vortex_ring_lattice(ar[r], lv[0], lv[1]));
-      conv_ring.push_back({static_cast<double>(r + 1), static_cast<double>(lv[0]), static_cast<double>(lv[1]),
+      conv_ring.push_back({static_cast<double>(conv_ring.size() + 1), static_cast<double>(r + 1), static_cast<double>(lv[0]), static_cast<double>(lv[1]),
                            static_cast<double>(lv[0] * lv[1]), s.back().lift_curve_slope, s.back().chordwise_centre});
     }
     const double ds = change(s[3].lift_curve_slope, s[2].lift_curve_slope), dx = change(s[3].chordwise_centre, s[2].chordwise_centre);
@@ -211,9 +211,9 @@ int main(int argc, char** argv) {
   }
   audit.figure("aero_convergence_rings",
                "Ring lattices of the towed body (ring 1 aft, 2 fore) against the panel count (chordwise x round)",
-               {"ring", "chordwise", "round", "panels", "C_La", "x_cp/c"}, conv_ring,
+               {"row", "ring", "chordwise", "round", "panels", "C_La", "x_cp/c"}, conv_ring,
                "set xlabel 'panels'\nset ylabel 'C_{L{/Symbol a}} (1/rad)'\nset logscale x\nset key bottom right\n"
-               "plot data u 4:($1==1?$5:1/0) w lp t 'aft ring', '' u 4:($1==2?$5:1/0) w lp t 'fore ring'");
+               "plot data u 5:($2==1?$6:1/0) w lp t 'aft ring', '' u 5:($2==2?$6:1/0) w lp t 'fore ring'");
   audit.figure("aero_convergence_rings_chosen",
                "Ring lattices used (12 x 96) and their change at the next refinement (16 x 128), %",
                {"ring", "AR", "chordwise", "round", "C_La", "x_cp/c", "C_La change (%)", "x_cp/c change (%)"}, chosen_ring,
@@ -228,10 +228,11 @@ int main(int argc, char** argv) {
   const auto tm = aero_model::towed_model(tin, chosen_opt);
   audit.unstated("TM/towed/aft-lift-arm", tm.arm_aft, "walters::cli::towed_model",
                  "value: aft ring lift arm (m) at the lattice's centre of pressure x_cp/c = " + fmt(tm.aft.centre) +
-                     ", l + (x_cp/c - 1/2) c with the printed l = " + fmt(tin.geometry.l) + " m to the ring centre; fore arm " +
+                     ", l + (x_cp/c - 1/4) c with the printed l = " + fmt(tin.geometry.l) +
+                     " m read as reaching the quarter chord, where the thesis's lifting line puts the lift; fore arm " +
                      fmt(tm.arm_fore) + " m (x_cp/c = " + fmt(tm.fore.centre) + ", printed l_F = " + fmt(tin.geometry.l_F) +
-                     " m). Reading the printed arms as reaching the quarter chord instead would give " +
-                     fmt(tin.geometry.l + (tm.aft.centre - 0.25) * tin.geometry.c) + " and " +
-                     fmt(tin.geometry.l_F - (tm.fore.centre - 0.25) * tin.geometry.c_F) + " m");
+                     " m). Reading the printed arms as reaching the rings' mid-chord instead (Section 5.2.1 says centre) "
+                     "would give " + fmt(tin.geometry.l + (tm.aft.centre - 0.5) * tin.geometry.c) + " and " +
+                     fmt(tin.geometry.l_F - (tm.fore.centre - 0.5) * tin.geometry.c_F) + " m");
   return audit.finish();
 }
