@@ -44,6 +44,22 @@ annular::RingLatticeSolution cached_ring_lattice(double aspect_ratio, int chordw
   return s;
 }
 
+// The planform lattice, cached per process likewise (a sweep or a change of one surface reuses the others).
+walters::aero::VortexLatticeResult cached_planform_lattice(const walters::aero::TrapezoidalPlanform& pf, int chordwise, int spanwise) {
+  static std::mutex mutex;
+  static std::map<std::tuple<double, double, double, double, int, int>, walters::aero::VortexLatticeResult> cache;
+  const auto key = std::make_tuple(pf.root_chord, pf.tip_chord, pf.semi_span, pf.tip_leading_edge_offset, chordwise, spanwise);
+  {
+    const std::lock_guard lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  auto r = walters::aero::vortex_lattice(pf, chordwise, spanwise);
+  const std::lock_guard lock(mutex);
+  if (cache.size() >= 256) cache.clear();
+  cache.emplace(key, r);
+  return r;
+}
+
 } // namespace
 
 const std::vector<std::string>& aero_model_names() {
@@ -178,8 +194,8 @@ PlanformAero planform_aero(const Planform& p, const LatticePanels& panels) {
   a.slope_lifting_line = ar::trapezoidal_wing_lift_coefficient(a.aspect_ratio, ll);
   a.y0_lifting_line = p.half ? ar::spanwise_lift_location(ll) : 0.0;
   const auto pf = ar::unswept_quarter_chord_planform(p.root_chord, p.tip_chord, p.half ? p.span : p.span / 2.0);
-  const auto coarse = ar::vortex_lattice(pf, panels.chordwise / 2, panels.spanwise / 2);
-  const auto fine = ar::vortex_lattice(pf, panels.chordwise, panels.spanwise);
+  const auto coarse = cached_planform_lattice(pf, panels.chordwise / 2, panels.spanwise / 2);
+  const auto fine = cached_planform_lattice(pf, panels.chordwise, panels.spanwise);
   a.slope_lattice_fine = fine.lift_slope;
   a.y_cp_lattice_fine = p.half ? fine.spanwise_centre : 0.0;
   a.slope_lattice = 2.0 * fine.lift_slope - coarse.lift_slope;

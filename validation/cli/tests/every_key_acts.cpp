@@ -1,5 +1,5 @@
 // Test: every key of every study acts. Each key of each shipped case (validation/cases) is
-// perturbed alone (a number by +-5 % or +-0.01, an integer by +-1, a choice to each other
+// perturbed alone (a number by +-5 % or +-0.01, an integer by +-1 or a factor 2, a choice to each other
 // choice, a list element by 5 %, a file name to a one-row table in WORK_DIR); the result.json,
 // report and figure data must differ from the unperturbed run's. Keys the case leaves at their
 // default are perturbed too (every key of the schema is resolved in the case). A key that acts
@@ -50,7 +50,9 @@ std::vector<std::string> candidates(const Key& k, const Value& v, const fs::path
         c = {"0.01", "-0.01"};
       }
       break;
-    case Type::integer: c = {std::to_string(v.integer + 1), std::to_string(v.integer - 1)}; break;
+    case Type::integer: // +-1, then doubled and halved (a count that must stay a multiple of 4)
+      c = {std::to_string(v.integer + 1), std::to_string(v.integer - 1), std::to_string(2 * v.integer), std::to_string(v.integer / 2)};
+      break;
     case Type::text:
       for (const auto& ch : k.choices)
         if (ch != v.text) c.push_back("\"" + ch + "\"");
