@@ -55,6 +55,19 @@ if(WALTERS_BUILD_TESTS)
                          FIXTURES_REQUIRED "cli_case_${study};audit_records")
   endforeach()
 
+  # the lattice of the shipped cases: the same lift arm and slope scale as the audit's
+  foreach(study towed maglev)
+    add_test(NAME cli.case.${study}.lattice.run
+             COMMAND walters_cli run "${WALTERS_CASES_DIR}/${study}.toml" --set aero.model=vortex-lattice --no-figures
+                     --out "${cli_work}/case-${study}-lattice")
+    set_tests_properties(cli.case.${study}.lattice.run PROPERTIES LABELS cli FIXTURES_SETUP cli_case_${study}_lattice)
+    add_test(NAME cli.case.${study}.lattice.matches_audit
+             COMMAND walters_cli_compare ${study}_lattice "${cli_work}/case-${study}-lattice/result.json"
+                     "${PROJECT_BINARY_DIR}/ctest-audit/records")
+    set_tests_properties(cli.case.${study}.lattice.matches_audit PROPERTIES LABELS cli
+                         FIXTURES_REQUIRED "cli_case_${study}_lattice;audit_records")
+  endforeach()
+
   # walters_cli_test(NAME STATUS REGEX [BASE case FROM text TO text] [CASE file] [MODE run|check|help|none] [ARGS a|b] [WRITES])
   function(walters_cli_test name status regex)
     cmake_parse_arguments(T "WRITES" "BASE;FROM;TO;CASE;MODE;ARGS" "" ${ARGN})

@@ -121,9 +121,12 @@ RingAero ring_aero(double aspect_ratio, AeroModel m, const RingPanels& panels) {
 }
 
 TowedModel towed_model(const towed::RingWingGeometry& g, const towed::FlightCondition& f, double dCm_dxi, AeroModel m,
-                       const RingPanels& panels) {
+                       const RingPanels& panels, double arm_reference) {
   (void)aero_model_name(m);
   validate(panels);
+  if (!(arm_reference >= 0.0 && arm_reference <= 1.0))
+    throw std::invalid_argument("aero.model: the point the printed arms l, l_F reach (Section 3.3.1 derivatives) must be "
+                                "x/c in [0, 1], got " + show(arm_reference));
   TowedModel t;
   if (m != AeroModel::vortex_lattice) {
     t.aero = towed::stability_derivatives(g, f, dCm_dxi);
@@ -136,13 +139,13 @@ TowedModel towed_model(const towed::RingWingGeometry& g, const towed::FlightCond
   const towed::TowedAerodynamics printed_arms = towed::stability_derivatives(g, f, dCm_dxi); // checks g and f
   t.aft = ring_aero(printed_arms.A, m, panels);
   t.fore = ring_aero(printed_arms.A_F, m, panels);
-  t.arm_aft = g.l + (t.aft.centre - 0.25) * g.c;
-  t.arm_fore = g.l_F - (t.fore.centre - 0.25) * g.c_F;
+  t.arm_aft = g.l + (t.aft.centre - arm_reference) * g.c;
+  t.arm_fore = g.l_F - (t.fore.centre - arm_reference) * g.c_F;
   if (!(t.arm_aft > 0.0))
-    throw std::invalid_argument("aero.model = vortex-lattice: the aft ring's lift arm l + (x_cp/c - 1/4) c must be > 0 "
+    throw std::invalid_argument("aero.model = vortex-lattice: the aft ring's lift arm l + (x_cp/c - x_ref/c) c must be > 0 "
                                 "(Section 3.3.1 derivatives), got " + show(t.arm_aft) + " m");
   if (!(t.arm_fore > 0.0))
-    throw std::invalid_argument("aero.model = vortex-lattice: the fore ring's lift arm l_F - (x_cp/c_F - 1/4) c_F must be "
+    throw std::invalid_argument("aero.model = vortex-lattice: the fore ring's lift arm l_F - (x_cp/c_F - x_ref/c_F) c_F must be "
                                 "> 0 (Section 3.3.1 derivatives), got " + show(t.arm_fore) + " m");
   const double K = towed::polar_induced_drag_factor(printed_arms.A);
   towed::RingWingGeometry at_cp = g;

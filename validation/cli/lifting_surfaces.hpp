@@ -68,10 +68,12 @@ struct TowedModel {
   RingAero aft, fore;
   double arm_aft{}, arm_fore{}; ///< lift arms used, m
 };
+/// `arm_reference` is where the printed arms reach, x/c from the leading edge, in [0, 1] (the
+/// quarter chord; 0.5 reads them as reaching the mid-chord), used by the lattice only.
 /// \throws walters::domain_error (Section 3.3.1) or std::invalid_argument naming aero.model when a
-/// lift arm at the centre of pressure is not positive.
+/// lift arm at the centre of pressure is not positive or arm_reference is outside [0, 1].
 TowedModel towed_model(const towed::RingWingGeometry& g, const towed::FlightCondition& f, double dCm_dxi, AeroModel m,
-                       const RingPanels& panels);
+                       const RingPanels& panels, double arm_reference = 0.25);
 
 /// A Magneplane surface as Table 5.1 gives it (feet): chords, spanwise length, mounting.
 struct Planform {

@@ -68,9 +68,11 @@ inline walters::maglev::MaglevParameters maglev_parameters(walters::maglev::Magl
 
 /// The towed body under the model: the ring slopes, centres of pressure and lift arms, and the
 /// Section 3.3.1 derivatives (walters::cli::towed_model; empirical: the thesis's own).
-inline walters::cli::TowedModel towed_model(const towed_inputs::Inputs& in, const Options& o) {
+/// `arm_reference`: where the printed arms reach, x/c from the leading edge (the quarter chord,
+/// the lifting line's lift; 0.5 for the sensitivity to the mid-chord reading).
+inline walters::cli::TowedModel towed_model(const towed_inputs::Inputs& in, const Options& o, double arm_reference = 0.25) {
   validate(o);
-  return walters::cli::towed_model(in.geometry, in.flight, towed_inputs::dCm_dxi(), o.model, ring_panels(o));
+  return walters::cli::towed_model(in.geometry, in.flight, towed_inputs::dCm_dxi(), o.model, ring_panels(o), arm_reference);
 }
 
 /// The aft and fore ring slopes (per rad, on their reference areas) under the model.

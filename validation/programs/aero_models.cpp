@@ -306,18 +306,21 @@ int main(int argc, char** argv) {
   const double ar_aft = 2.0 * in.geometry.R / in.geometry.c, ar_fore = 2.0 * in.geometry.R_F / in.geometry.c_F;
   std::string tnote;
   bool survives = true;
-  double zeta_gain_lattice = 0.0, ratio_aft = 0.0;
-  double towed_holds[2][3]{};
-  tw::StateSpace towed_ss[3]; // at the first k, per model (the empirical one is Eq. (3.59))
-  for (int m = 1; m < 3; ++m) { // "empirical" is the thesis's own ring model, lifting line (3.59)
-    const auto sa = ring_slope(ar_aft, models[static_cast<std::size_t>(m)]);
-    const auto sf = ring_slope(ar_fore, models[static_cast<std::size_t>(m)]);
+  double zeta_gain_lattice = 0.0, zeta_gain_mid_chord = 0.0, ratio_aft = 0.0;
+  double towed_holds[2][4]{};
+  tw::StateSpace towed_ss[4]; // at the first k, per model (the empirical one is Eq. (3.59))
+  // "empirical" is the thesis's own ring model, lifting line (3.59); m = 3 is the lattice with the
+  // printed arms read as reaching the rings' mid-chord instead of the quarter chord (sensitivity).
+  for (int m = 1; m < 4; ++m) {
+    const int mm = std::min(m, 2);
+    const auto sa = ring_slope(ar_aft, models[static_cast<std::size_t>(mm)]);
+    const auto sf = ring_slope(ar_fore, models[static_cast<std::size_t>(mm)]);
     if (m == 2) ratio_aft = sa.value / an::lifting_line_lift_curve_slope(ar_aft);
-    const auto model = aero_model::towed_model(in, {model_at(m)}); // the ring lattice at the finest level of ring_levels
+    const auto model = aero_model::towed_model(in, {model_at(mm)}, m == 3 ? 0.5 : 0.25); // the ring lattice at the finest level of ring_levels
     const auto& aero = model.aero; // lattice: each ring's lift at its centre of pressure
     const tw::SteadyFlight flight{in.flight.u0, in.flight.L_v, aero.D_v};
     bool ok = true;
-    tnote += models[static_cast<std::size_t>(m)] + ": aft ring " + fmt(sa.value) + " (coarser lattice " + fmt(sa.previous) + "), fore ring " +
+    tnote += (m == 3 ? std::string("vortex-lattice with the arms to the mid-chord") : models[static_cast<std::size_t>(m)]) + ": aft ring " + fmt(sa.value) + " (coarser lattice " + fmt(sa.previous) + "), fore ring " +
              fmt(sf.value) + " per rad; centres of pressure x_cp/c " + fmt(model.aft.centre) + ", " + fmt(model.fore.centre) +
              ", lift arms " + fmt(model.arm_aft) + ", " + fmt(model.arm_fore) + " m; ";
     towed_ss[m] = tw::towed_state_space(in.body, flight, aero.d, in.k_cases[0]);
@@ -330,10 +333,11 @@ int main(int argc, char** argv) {
       const bool damped = f2.peak_gain_db < f1.peak_gain_db && f2.damping > f1.damping;
       ok = ok && damped;
       if (m == 2 && k == in.k_cases[0]) zeta_gain_lattice = f2.damping - f1.damping;
+      if (m == 3 && k == in.k_cases[0]) zeta_gain_mid_chord = f2.damping - f1.damping;
       tnote += "k " + fmt(k) + ": zeta " + fmt(f1.damping, 3) + " -> " + fmt(f2.damping, 3) + ", peak " + fmt(f1.peak_gain_db, 3) + " -> " +
                fmt(f2.peak_gain_db, 3) + " dB; ";
     }
-    survives = survives && ok;
+    if (m < 3) survives = survives && ok;
     // C5.2.2/no-flexibility-effect: |w/w_F| with xi for the three k within 3 dB (0.1-1000 rad/s).
     const VectorXd omega = ctl::logspace_omega(0.1, 1000.0, 400);
     std::vector<VectorXd> dbs;
@@ -444,6 +448,16 @@ int main(int argc, char** argv) {
                  "value: aft ring lattice / Eq. (3.59) slope ratio; ring lattices " + std::to_string(ring_levels[2][0]) + " chordwise x " +
                      std::to_string(ring_levels[2][1]) + " round (convergence from " + std::to_string(ring_levels[1][0]) + " x " +
                      std::to_string(ring_levels[1][1]) + " in the note of the next row)");
+  audit.finding("A/towed/conclusions-under-mid-chord-arms", towed_holds[0][3] != 0.0 && towed_holds[1][3] != 0.0, zeta_gain_mid_chord,
+                "walters::cli::towed_model",
+                "C5.2.2/peak-damped (xi lowers the flexible-mode peak and raises its damping at k = 1000, 2000, 4000 N m) and "
+                "C5.2.2/no-flexibility-effect (|w/w_F| with xi within 3 dB over k) with the ring lattice and the printed arms "
+                "read as reaching the rings' mid-chord (lift arms l + (x_cp/c - 1/2) c, l_F - (x_cp/c_F - 1/2) c_F) instead of the "
+                "quarter chord: " + std::string(towed_holds[0][3] != 0.0 ? "holds" : "fails") + " / " +
+                    (towed_holds[1][3] != 0.0 ? "holds" : "fails") + "; value: damping gain at k = 1000. See the note of "
+                    "A/towed/xi-damps-flexible-mode-under-lattice for every k",
+                "the reading of the printed arms (Section 5.2.1: to the ring centres) is the project's; its other reading moves "
+                "each ring's lift by a quarter chord, so the two towed conclusions are re-judged under it");
   audit.finding("A/towed/xi-damps-flexible-mode-under-lattice", survives, zeta_gain_lattice, "walters::towed::flexible_mode",
                 "with xi the flexible-mode peak of |w/w_F| falls and its damping rises at k = 1000, 2000, 4000 N m under Eq. (3.59) and "
                 "under the ring lattice; value: damping gain at k = 1000 with the lattice. " + tnote,

@@ -5,7 +5,9 @@
 // towed_vehicle; planform: S, AR, C_La of every surface against the records of table_5_1;
 // wake: Gamma0, a0 and theta at the box wing against vortex_path; ring_wing: the alternate
 // lifting-line slope at AR = 1 against annular_wing; maglev (rigid model): the open-loop heave
-// and pitch frequencies against maglev_modal_control.
+// and pitch frequencies against maglev_modal_control; towed_lattice and maglev_lattice (run with
+// aero.model = "vortex-lattice"): the aft ring's lift arm against table_5_models, the lumped
+// slope's scale against aero_models.
 
 #include <nlohmann/json.hpp>
 
@@ -92,6 +94,12 @@ int main(int argc, char** argv) {
     const double two_pi = 2.0 * std::numbers::pi;
     same("S5.1.3/rigid-heave-frequency", std::sqrt(-result["A"][1][0].get<double>()) / two_pi);
     same("S5.1.3/rigid-pitch-frequency", std::sqrt(-result["A"][3][2].get<double>()) / two_pi);
+  } else if (study == "towed_lattice") {
+    load("table_5_models");
+    same("TM/towed/aft-lift-arm", result["aero_model"]["aft_ring"]["lift_arm_m"]);
+  } else if (study == "maglev_lattice") {
+    load("aero_models");
+    same("A/maglev/lift-slope-scale", result["aero_model"]["scale"]);
   } else {
     std::cerr << "unknown study " << study << "\n";
     return 2;
