@@ -135,7 +135,7 @@ inline Table annular_table() {
       {"walters::annular::section_condition_residual", [=](Fuzz& f, Result& r) { r(an::section_condition_residual(fuzz_wing(f), f.d(0.1), twist(f))); }, 20},
       {"walters::annular::solve_vortex_ring_lattice", [](Fuzz& f, Result& r) {
          const auto s = an::solve_vortex_ring_lattice(f.d(2.0), std::min(f.i(1), 2), std::min(f.i(8), 12));
-         r(s.lift_curve_slope), r(s.side_to_lift_ratio), r(s.induced_drag_factor); }, 10},
+         r(s.lift_curve_slope), r(s.side_to_lift_ratio), r(s.induced_drag_factor), r(s.chordwise_centre); }, 10},
       {"walters::annular::equivalent_aspect_ratio", [](Fuzz& f, Result& r) { r(an::equivalent_aspect_ratio(f.d(2.0))); }},
       {"walters::annular::elliptic_lift_curve_slope", [](Fuzz& f, Result& r) { r(an::elliptic_lift_curve_slope(f.d(2.0))); }},
       {"walters::annular::alternate_lift_curve_slope", [](Fuzz& f, Result& r) { r(an::alternate_lift_curve_slope(f.d(2.0))); }},
