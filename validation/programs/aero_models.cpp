@@ -110,7 +110,8 @@ int light_pairs(const MaglevLoop& l) {
   return k;
 }
 
-// Section 5.1.1's conservatism (Table 5.2 claims) with the slopes of model m: the largest
+// Section 5.1.1's conservatism (Table 5.2 claims) with the slopes (and, for the lattice, the
+// spanwise centres of pressure) of model m: the largest
 // |lumped simulation| / |surface| force and moment ratios over the five surfaces of Table 5.2.
 std::array<double, 2> conservatism(const slope_models::Scales& sc, int m) {
   const walters::data::Table t(WALTERS_VALIDATION_DATA_DIR "/table_5_2_inputs.tsv");
@@ -127,8 +128,10 @@ std::array<double, 2> conservatism(const slope_models::Scales& sc, int m) {
   for (int n : {1, 2, 3, 4, 6}) {
     const int roll_sign = n == 2 ? 1 : n == 3 ? -1 : 0;
     const auto lumped = mg::lumped_surface_contribution(sim, n, alpha);
+    // The roll arm l2 = (y0/s) s: Table 5.1's lifting-line y0/s, or the lattice's spanwise centre of pressure.
+    const double y0 = m == 2 ? sc.surface.at(n).y_cp_lattice : y0_over_s;
     const auto real = mg::surface_contribution(sim.density, sim.speed, surface.at(n).area, sc.surface_slope.at(n)[mi], p.at("l1"),
-                                               y0_over_s * surface.at(n).span, roll_sign, alpha);
+                                               y0 * surface.at(n).span, roll_sign, alpha);
     worst[0] = std::max(worst[0], std::abs(lumped.force) / std::abs(real.force));
     worst[1] = std::max(worst[1], std::abs(lumped.moment) / std::abs(real.moment));
   }
@@ -303,18 +306,23 @@ int main(int argc, char** argv) {
   const double ar_aft = 2.0 * in.geometry.R / in.geometry.c, ar_fore = 2.0 * in.geometry.R_F / in.geometry.c_F;
   std::string tnote;
   bool survives = true;
-  double zeta_gain_lattice = 0.0, ratio_aft = 0.0;
-  double towed_holds[2][3]{};
-  tw::StateSpace towed_ss[3]; // at the first k, per model (the empirical one is Eq. (3.59))
-  for (int m = 1; m < 3; ++m) { // "empirical" is the thesis's own ring model, lifting line (3.59)
-    const auto sa = ring_slope(ar_aft, models[static_cast<std::size_t>(m)]);
-    const auto sf = ring_slope(ar_fore, models[static_cast<std::size_t>(m)]);
+  double zeta_gain_lattice = 0.0, zeta_gain_mid_chord = 0.0, ratio_aft = 0.0;
+  double towed_holds[2][4]{};
+  tw::StateSpace towed_ss[4]; // at the first k, per model (the empirical one is Eq. (3.59))
+  // "empirical" is the thesis's own ring model, lifting line (3.59); m = 3 is the lattice with the
+  // printed arms read as reaching the rings' mid-chord instead of the quarter chord (sensitivity).
+  for (int m = 1; m < 4; ++m) {
+    const int mm = std::min(m, 2);
+    const auto sa = ring_slope(ar_aft, models[static_cast<std::size_t>(mm)]);
+    const auto sf = ring_slope(ar_fore, models[static_cast<std::size_t>(mm)]);
     if (m == 2) ratio_aft = sa.value / an::lifting_line_lift_curve_slope(ar_aft);
-    const auto aero = aero_model::towed_derivatives(in, {model_at(m)}); // the ring lattice at the finest level of ring_levels
+    const auto model = aero_model::towed_model(in, {model_at(mm)}, m == 3 ? 0.5 : 0.25); // the ring lattice at the finest level of ring_levels
+    const auto& aero = model.aero; // lattice: each ring's lift at its centre of pressure
     const tw::SteadyFlight flight{in.flight.u0, in.flight.L_v, aero.D_v};
     bool ok = true;
-    tnote += models[static_cast<std::size_t>(m)] + ": aft ring " + fmt(sa.value) + " (coarser lattice " + fmt(sa.previous) + "), fore ring " +
-             fmt(sf.value) + " per rad; ";
+    tnote += (m == 3 ? std::string("vortex-lattice with the arms to the mid-chord") : models[static_cast<std::size_t>(m)]) + ": aft ring " + fmt(sa.value) + " (coarser lattice " + fmt(sa.previous) + "), fore ring " +
+             fmt(sf.value) + " per rad; centres of pressure x_cp/c " + fmt(model.aft.centre) + ", " + fmt(model.fore.centre) +
+             ", lift arms " + fmt(model.arm_aft) + ", " + fmt(model.arm_fore) + " m; ";
     towed_ss[m] = tw::towed_state_space(in.body, flight, aero.d, in.k_cases[0]);
     for (double k : in.k_cases) {
       const tw::StateSpace s = tw::towed_state_space(in.body, flight, aero.d, k);
@@ -325,10 +333,11 @@ int main(int argc, char** argv) {
       const bool damped = f2.peak_gain_db < f1.peak_gain_db && f2.damping > f1.damping;
       ok = ok && damped;
       if (m == 2 && k == in.k_cases[0]) zeta_gain_lattice = f2.damping - f1.damping;
+      if (m == 3 && k == in.k_cases[0]) zeta_gain_mid_chord = f2.damping - f1.damping;
       tnote += "k " + fmt(k) + ": zeta " + fmt(f1.damping, 3) + " -> " + fmt(f2.damping, 3) + ", peak " + fmt(f1.peak_gain_db, 3) + " -> " +
                fmt(f2.peak_gain_db, 3) + " dB; ";
     }
-    survives = survives && ok;
+    if (m < 3) survives = survives && ok;
     // C5.2.2/no-flexibility-effect: |w/w_F| with xi for the three k within 3 dB (0.1-1000 rad/s).
     const VectorXd omega = ctl::logspace_omega(0.1, 1000.0, 400);
     std::vector<VectorXd> dbs;
@@ -405,7 +414,7 @@ int main(int argc, char** argv) {
     std::string how;
     if (id == "C5.1.1/simulation-conservative" || id == "C6.1/aerodynamics-adequate")
       how = "largest lumped-simulation / surface ratio, force " + fmt(worst_lattice_ratio[0]) + ", moment " + fmt(worst_lattice_ratio[1]) +
-            " (conservative when both <= 1; the y0/s of Table 5.1 kept)";
+            " (conservative when both <= 1; the roll arm at the lattice's spanwise centre of pressure)";
     else if (id == "C5.1.2/downwash-negligible" || id == "C5.2.2/fore-wing-downwash")
       how = "largest downwash / surface moment ratio " + fmt(downwash_lattice, 3) + " (negligible under 10 %; station y0, z0 as stated)";
     else if (id == "C5.2.1/state-space")
@@ -439,6 +448,16 @@ int main(int argc, char** argv) {
                  "value: aft ring lattice / Eq. (3.59) slope ratio; ring lattices " + std::to_string(ring_levels[2][0]) + " chordwise x " +
                      std::to_string(ring_levels[2][1]) + " round (convergence from " + std::to_string(ring_levels[1][0]) + " x " +
                      std::to_string(ring_levels[1][1]) + " in the note of the next row)");
+  audit.finding("A/towed/conclusions-under-mid-chord-arms", towed_holds[0][3] != 0.0 && towed_holds[1][3] != 0.0, zeta_gain_mid_chord,
+                "walters::cli::towed_model",
+                "C5.2.2/peak-damped (xi lowers the flexible-mode peak and raises its damping at k = 1000, 2000, 4000 N m) and "
+                "C5.2.2/no-flexibility-effect (|w/w_F| with xi within 3 dB over k) with the ring lattice and the printed arms "
+                "read as reaching the rings' mid-chord (lift arms l + (x_cp/c - 1/2) c, l_F - (x_cp/c_F - 1/2) c_F) instead of the "
+                "quarter chord: " + std::string(towed_holds[0][3] != 0.0 ? "holds" : "fails") + " / " +
+                    (towed_holds[1][3] != 0.0 ? "holds" : "fails") + "; value: damping gain at k = 1000. See the note of "
+                    "A/towed/xi-damps-flexible-mode-under-lattice for every k",
+                "the reading of the printed arms (Section 5.2.1: to the ring centres) is the project's; its other reading moves "
+                "each ring's lift by a quarter chord, so the two towed conclusions are re-judged under it");
   audit.finding("A/towed/xi-damps-flexible-mode-under-lattice", survives, zeta_gain_lattice, "walters::towed::flexible_mode",
                 "with xi the flexible-mode peak of |w/w_F| falls and its damping rises at k = 1000, 2000, 4000 N m under Eq. (3.59) and "
                 "under the ring lattice; value: damping gain at k = 1000 with the lattice. " + tnote,
