@@ -6,7 +6,7 @@ find_package(CLI11 2 REQUIRED)
 set(WALTERS_CASES_DIR "${PROJECT_SOURCE_DIR}/validation/cases") # also a definition of walters_audit_support
 find_package(Threads REQUIRED)
 add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp
-                                maglev_study.cpp output_folder.cpp sweep.cpp run_writer.cpp)
+                                maglev_study.cpp ride_section.cpp output_folder.cpp sweep.cpp run_writer.cpp)
 target_include_directories(walters_case PUBLIC .)
 target_link_libraries(walters_case PUBLIC walters walters_audit_support tomlplusplus::tomlplusplus Threads::Threads)
 target_precompile_headers(walters_case REUSE_FROM walters_audit_support)
@@ -162,6 +162,13 @@ if(WALTERS_BUILD_TESTS)
   walters_set_warnings(walters_cli_every_key)
   add_test(NAME cli.every_key_acts COMMAND walters_cli_every_key "${WALTERS_CASES_DIR}" "${cli_work}/every_key")
   set_tests_properties(cli.every_key_acts PROPERTIES LABELS cli)
+  # ride quality: result.json's RMS = the library's covariance analysis, the simulation within its
+  # sampling error, zero and doubled disturbances (linearity)
+  add_executable(walters_cli_ride tests/ride_matches_library.cpp)
+  target_link_libraries(walters_cli_ride PRIVATE walters_case)
+  walters_set_warnings(walters_cli_ride)
+  add_test(NAME cli.ride.matches_library COMMAND walters_cli_ride "${WALTERS_CASES_DIR}")
+  set_tests_properties(cli.ride.matches_library PROPERTIES LABELS cli)
 endif()
 
 walters_single_threaded_blas_tests()

@@ -4,6 +4,7 @@
 // and the control-mixing table.
 
 #include "maglev_case.hpp"
+#include "ride_section.hpp"
 #include "study.hpp"
 
 #include "walters/control/bryson.hpp"
@@ -172,8 +173,10 @@ Schema maglev_schema() {
       p.push_back(c.where("vehicle.cg_depth_ft") + " must be < vehicle.magnetic_height_ft = " +
                   num(c.num("vehicle.magnetic_height_ft")) + " (the centre of gravity above the track), got " +
                   num(c.num("vehicle.cg_depth_ft")));
+    for (auto& q : ride_section::cross_check(c, ride_section::Vehicle::maglev)) p.push_back(std::move(q));
     return p;
   };
+  ride_section::add_to_schema(s, ride_section::Vehicle::maglev);
   return s;
 }
 
@@ -248,6 +251,7 @@ Outcome run_maglev(const Case& c) {
                                                     : std::vector<std::string>{"alpha_z", "alpha_p"};
   r["state_order"] = states;
   r["controls"] = controls;
+  std::vector<ride_section::Design> ride_designs{ride_section::state_feedback("lqr", lin.B, controls, lq.G)};
   r["trim"] = std::vector<double>(trim.data(), trim.data() + trim.size());
   r["A"] = rows_json(lin.A);
   r["B"] = rows_json(lin.B);
@@ -294,6 +298,7 @@ Outcome run_maglev(const Case& c) {
                                             rd::robust_choices::robust_target);
       const Eigen::MatrixXd cz = Eigen::MatrixXd::Identity(1, n);
       const auto loop = [&](double a) { return Eigen::MatrixXd(rd::closed(plant(a), cz, robust.design).A); };
+      ride_designs.push_back({"robust", lin.B, controls, robust.design.K, pl.Cs});
       designs["robust"] = {{"controller", {{"A", rows_json(robust.design.K.A)}, {"B", rows_json(robust.design.K.B)},
                                            {"C", rows_json(robust.design.K.C)}, {"D", rows_json(robust.design.K.D)}}},
                            {"sensors", {"z", "theta", "q", "q + nu"}},
@@ -380,6 +385,20 @@ Outcome run_maglev(const Case& c) {
         (flexible ? ", δ = " + num(x(4)) + " rad" : std::string()) + ".\n\n### Control mixing (surfaces per control, Section 5.1.3)\n\n" +
         markdown_matrix(mix, {"α1", "α2", "α3", "α4", "α5", "α6"}, {"α_z", "α_p", "α_y", "α_ya", "α_ro"}) +
         "\nFigures: `figures/track_step.csv|svg`, `figures/track_frequency_response.csv|svg`.\n";
+
+  // Ride quality under the disturbance sections: accelerations z'' - x q' at x = +station
+  // (front) and 0 (centre); the rear (x = -station) on the aft half, z'' - x (q' - nu').
+  const double ls = c.num("ride.station_ft");
+  ride_section::Plant rp{lin.A, lin.G, Eigen::MatrixXd::Zero(3, n), Eigen::MatrixXd::Zero(3, n), 0.3048, states, 0, 1, 0, 0, "|z/z_T|"};
+  rp.acc_rate.col(1).setOnes();
+  rp.acc_rate(0, 3) = -ls;
+  rp.acc_rate(2, 3) = ls;
+  if (flexible) rp.acc_rate(2, 5) = -ls;
+  ride_section::RideOutcome ride = ride_section::evaluate(c, ride_section::Vehicle::maglev, rp, ride_designs, p.speed);
+  r["ride"] = std::move(ride.json);
+  for (auto& fg : ride.figures) o.figures.push_back(std::move(fg));
+  for (auto& sv : ride.summary) o.summary.push_back(std::move(sv));
+  md += "\n" + ride.markdown;
   return o;
 }
 

@@ -2,6 +2,7 @@
 // A, B, L of Eq. (3.75) -> LQR with Bryson maxima -> gains, poles, margins, gust response,
 // flexible-mode table).
 
+#include "ride_section.hpp"
 #include "stable_intervals.hpp"
 #include "study.hpp"
 #include "towed_case.hpp"
@@ -115,8 +116,10 @@ Schema towed_schema() {
     if (c.num("gust_response.omega_max_rad_s") <= c.num("gust_response.omega_min_rad_s"))
       p.push_back(c.where("gust_response.omega_max_rad_s") + " must be > gust_response.omega_min_rad_s = " +
                   num(c.num("gust_response.omega_min_rad_s")) + ", got " + num(c.num("gust_response.omega_max_rad_s")));
+    for (auto& q : ride_section::cross_check(c, ride_section::Vehicle::towed)) p.push_back(std::move(q));
     return p;
   };
+  ride_section::add_to_schema(s, ride_section::Vehicle::towed);
   return s;
 }
 
@@ -350,6 +353,9 @@ Outcome run_towed(const Case& c) {
                        {"k_from_short_period_N_m", spring_stiffness(lam.imag(), t.body.B_A)}};
   nlohmann::ordered_json designs;
   const Eigen::MatrixXd Bfull = s.B;
+  std::vector<ride_section::Design> ride_designs{
+      ride_section::state_feedback("eta_only", Bfull.leftCols(1), {"eta"}, d_eta.G),
+      ride_section::state_feedback("eta_and_xi", Bfull, {"eta", "xi"}, d_both.G)};
   for (const auto* dd : {&d_eta, &d_both}) {
     const bool eta = dd == &d_eta;
     const ControlSet set = eta ? ControlSet::eta_only : ControlSet::eta_and_xi;
@@ -376,6 +382,7 @@ Outcome run_towed(const Case& c) {
                                           rd::choices::towed_gust_intensity, rd::robust_choices::robust_target);
     const Eigen::MatrixXd cw = (Eigen::MatrixXd(1, 6) << 0, 1, 0, 0, 0, 0).finished();
     const auto loop = [&](double k) { return Eigen::MatrixXd(rd::closed(plant(k), cw, robust.design).A); };
+    ride_designs.push_back({"robust", Bfull, {"eta", "xi"}, robust.design.K, plant(t.k).Cs});
     designs["robust"] = {{"controller", {{"A", rows_json(robust.design.K.A)}, {"B", rows_json(robust.design.K.B)},
                                          {"C", rows_json(robust.design.K.C)}, {"D", rows_json(robust.design.K.D)}}},
                          {"sensors", {"theta", "q", "q + nu"}},
@@ -500,6 +507,21 @@ Outcome run_towed(const Case& c) {
         "scaling by the Bryson maxima. \"Band max\" is the largest |w/w_F| in [ω/2, 2ω] of that mode, not the "
         "curve's peak (see the gust response peaks).\n"
         "\nFigures: `figures/gust_response.csv|svg|png`, `figures/towed_flexible_mode_table.csv|svg|png`.\n";
+
+  // Ride quality under the disturbance sections: normal acceleration w' - U0 q at the c.g., at
+  // the fore ring (l_F ahead) - l_F q', at the aft ring (l behind, aft body) + l (q' - nu').
+  ride_section::Plant rp{s.A, s.L, Eigen::MatrixXd::Zero(3, 6), Eigen::MatrixXd::Zero(3, 6), 1.0,
+                         {"u", "w", "theta", "q", "delta", "nu"}, -1, 0, 1, 0, "|w/w_F|"};
+  rp.acc_rate.col(1).setOnes();
+  rp.acc_state.col(3).setConstant(-t.flight.u0);
+  rp.acc_rate(0, 3) = -t.geometry.l_F;
+  rp.acc_rate(2, 3) = t.geometry.l;
+  rp.acc_rate(2, 5) = -t.geometry.l;
+  ride_section::RideOutcome ride = ride_section::evaluate(c, ride_section::Vehicle::towed, rp, ride_designs, t.flight.u0);
+  r["ride"] = std::move(ride.json);
+  for (auto& fg : ride.figures) o.figures.push_back(std::move(fg));
+  for (auto& sv : ride.summary) o.summary.push_back(std::move(sv));
+  md += "\n" + ride.markdown;
   return o;
 }
 
