@@ -3,7 +3,6 @@
 #include "ride_section.hpp"
 
 #include "walters/control/frequency_response.hpp"
-#include "walters/control/hinf.hpp"
 #include "walters/control/time_response.hpp"
 #include "walters/maglev/ride_comfort.hpp"
 #include "walters/ride/comfort.hpp"
@@ -36,9 +35,13 @@ constexpr double class_a_top_m3 = 32e-6;                // ISO 8608 upper limit 
 constexpr int span_harmonics = 40;
 constexpr int batches = 20;                             // batch means of the simulation
 constexpr double sim_step_s = 0.01;
+constexpr double sim_maglev_s = 60.0;                   // 1500 turbulence time constants
+constexpr double sim_towed_s = 600.0;                   // 200 time constants L_w/V of the towed gust filter
+constexpr std::uint64_t sim_seed = 20261219u;
 constexpr Index figure_rows = 2000;                      // 20 s of the simulation in its figure
-constexpr Index gust_samples = 4000;                    // over the gust and 5 s after it
+constexpr Index gust_samples = 1500;                    // over the gust and 5 s after it
 constexpr double gust_settle_s = 5.0;
+constexpr Index gust_thin = 2;                          // every 4th sample in the figure
 const char* const station_names[3] = {"front", "centre", "rear"};
 
 // Turbulence defaults: MIL-F-8785C 3.7.2.3 low-altitude model, light wind W_20 = 15 kt, at the
@@ -188,7 +191,10 @@ Discrete van_loan(const MatrixXd& f, const MatrixXd& b, double h) {
   }
   q = 0.5 * (q + q.transpose()).eval();
   const Eigen::SelfAdjointEigenSolver<MatrixXd> es(q);
-  d.noise = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  const VectorXd ev = es.eigenvalues();
+  Index first = 0; // columns of the (numerically) zero eigenvalues draw nothing
+  while (first < n - 1 && ev(first) <= 1e-14 * ev(n - 1)) ++first;
+  d.noise = es.eigenvectors().rightCols(n - first) * ev.tail(n - first).cwiseMax(0.0).cwiseSqrt().asDiagonal();
   return d;
 }
 
@@ -204,6 +210,80 @@ MatrixXd covariance_factor(const MatrixXd& x) {
 }
 
 std::string cell(double v) { return num(v, 4); }
+
+// The frequency response of a single-output loop without feedthrough by its eigen-decomposition
+// F = V diag(lambda) V^-1, computed once: H(j omega) = sum_i r_i / (j omega - lambda_i), O(n) per
+// frequency. It is checked against walters::control::frequency_response() at two frequencies;
+// when the eigenvectors are too ill-conditioned to agree to 1e-8 the exact solves are used.
+class Response {
+public:
+  Response(const ctl::StateSpace& s, double w_lo, double w_hi) : s_(s) {
+    const Eigen::ComplexEigenSolver<MatrixXd> es(s.A);
+    lambda_ = es.eigenvalues();
+    const Eigen::MatrixXcd v = es.eigenvectors();
+    right_ = Eigen::PartialPivLU<Eigen::MatrixXcd>(v).solve(s.B.cast<std::complex<double>>());
+    left_ = s.C.cast<std::complex<double>>() * v;
+    modal_ = es.info() == Eigen::Success;
+    const VectorXd ends = (VectorXd(2) << w_lo, w_hi).finished();
+    const auto check = ctl::frequency_response(s.A, s.B, s.C, s.D, ends);
+    for (Index k = 0; k < 2 && modal_; ++k) {
+      const double exact = check.values[static_cast<std::size_t>(k)].cwiseAbs2().sum();
+      modal_ = std::abs(power(ends(k)) - exact) <= 1e-8 * exact;
+    }
+  }
+  /// sum_j |H_j(j omega)|^2.
+  [[nodiscard]] double power(double w) const {
+    if (!modal_) {
+      const auto fr = ctl::frequency_response(s_.A, s_.B, s_.C, s_.D, VectorXd::Constant(1, w));
+      return fr.values.front().cwiseAbs2().sum();
+    }
+    Eigen::RowVectorXcd h = Eigen::RowVectorXcd::Zero(s_.B.cols());
+    for (Index i = 0; i < lambda_.size(); ++i) h += left_(i) / (std::complex<double>(0.0, w) - lambda_(i)) * right_.row(i);
+    return h.cwiseAbs2().sum();
+  }
+  [[nodiscard]] VectorXd power(const VectorXd& omega) const {
+    if (modal_) return omega.unaryExpr([this](double w) { return power(w); });
+    const auto fr = ctl::frequency_response(s_.A, s_.B, s_.C, s_.D, omega);
+    VectorXd out(omega.size());
+    for (Index k = 0; k < omega.size(); ++k) out(k) = fr.values[static_cast<std::size_t>(k)].cwiseAbs2().sum();
+    return out;
+  }
+  /// The peak of |H| over omega >= 0 (single input): the largest of a log grid joined with the
+  /// poles' natural and damped frequencies (so no resonance falls between grid points),
+  /// refined by golden-section search between the neighbours of the largest.
+  [[nodiscard]] double peak() const {
+    std::vector<double> w{0.0};
+    for (Index i = 0; i < lambda_.size(); ++i) {
+      if (std::abs(lambda_(i)) > 0.0) w.push_back(std::abs(lambda_(i)));
+      if (std::abs(lambda_(i).imag()) > 0.0) w.push_back(std::abs(lambda_(i).imag()));
+    }
+    const double top = 10.0 * *std::max_element(w.begin(), w.end()) + 1.0;
+    const double bottom = 1e-4 * top;
+    for (int k = 0; k <= 120; ++k) w.push_back(bottom * std::pow(top / bottom, k / 120.0));
+    std::sort(w.begin(), w.end());
+    std::size_t best = 0;
+    double p = -1.0;
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (const double v = power(w[k]); v > p) p = v, best = k;
+    double lo = w[best > 0 ? best - 1 : 0], hi = w[std::min(best + 1, w.size() - 1)];
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = power(x1), f2 = power(x2);
+    for (int it = 0; it < 80 && hi - lo > 1e-12 * hi; ++it) {
+      if (f1 > f2) {
+        hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = power(x1);
+      } else {
+        lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = power(x2);
+      }
+    }
+    return std::sqrt(std::max({p, f1, f2}));
+  }
+
+private:
+  ctl::StateSpace s_;
+  Eigen::VectorXcd lambda_;
+  Eigen::MatrixXcd right_, left_;
+  bool modal_ = false;
+};
 
 } // namespace
 
@@ -253,11 +333,11 @@ void add_to_schema(Schema& s, Vehicle v) {
     s.keys.push_back(number("ride.station_ft", "ft", {0.0, 100.0, false, false}, 45.0,
                             "passenger stations at the c.g. and this far ahead of and behind it (project choice 45 ft: "
                             "a 90 ft cabin in the 110 ft body of Section 5.1.2)"));
-  s.keys.push_back(number("ride.simulation_s", "s", {0.0, 3600.0, false, false}, maglev ? 30.0 : 300.0,
-                          "length of the seeded simulation (exact discretisation, 0.01 s samples) that confirms the "
-                          "covariance RMS and gives the time-history figure; 0: none"));
-  s.keys.push_back(integer("ride.seed", {0.0, 4294967295.0, false, false}, 20261219,
-                           "seed of the simulation's random numbers (std::mt19937_64)"));
+  s.keys.push_back(text("ride.simulation", {"off", "on"}, "off",
+                        "on: a seeded simulation of every loop (exact discretisation, 0.01 s samples, " +
+                            std::string(maglev ? "60" : "600") + " s, seed " + std::to_string(sim_seed) +
+                            ") confirms the covariance RMS within its sampling error and gives the figure "
+                            "ride_time_history; off (the default, so that sweeps stay fast): none"));
 
   const std::string st = maglev ? "passenger stations (front +ride.station_ft, centre at the c.g., rear -ride.station_ft; "
                                   "the rear on the aft half, which bends)"
@@ -278,7 +358,7 @@ void add_to_schema(Schema& s, Vehicle v) {
            "), worst_station, worst_wk_rms_m_s2, comfort_band (ISO 2631-1 Annex C), bode_peak_dB (the thesis's "
            "judgement: the peak of " + std::string(maglev ? "|z/z_T|" : "|w/w_F|") +
            "), gust_peak_acceleration_m_s2 (the discrete gust), simulation (rms, standard_error from " +
-           std::to_string(batches) + " batch means, largest_deviation_in_standard_errors; null when ride.simulation_s = 0)"});
+           std::to_string(batches) + " batch means, largest_deviation_in_standard_errors; null when ride.simulation is off)"});
   s.results.push_back({"ride.judgements", "-",
                        "best_by_bode and best_by_wk (the design with the lowest Bode peak and the lowest worst-station W_k "
                        "RMS) and agree (null with fewer than two designs)"});
@@ -289,9 +369,6 @@ std::vector<std::string> cross_check(const Case& c, Vehicle v) {
   if (v == Vehicle::maglev && c.num("guideway.sag_ft") > 0.01 * c.num("guideway.span_ft"))
     p.push_back(c.where("guideway.sag_ft") + " must be <= guideway.span_ft / 100 = " + num(0.01 * c.num("guideway.span_ft")) +
                 " (a small deflection of the span), got " + num(c.num("guideway.sag_ft")));
-  if (c.num("ride.simulation_s") > 0.0 && c.num("ride.simulation_s") < batches * 1.0)
-    p.push_back(c.where("ride.simulation_s") + " must be 0 or >= " + std::to_string(batches) + " s (" + std::to_string(batches) +
-                " batches of at least 1 s for the sampling error), got " + num(c.num("ride.simulation_s")));
   return p;
 }
 
@@ -354,13 +431,16 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
   Figure psd{"ride_psd",
              "PSD of the centre vertical acceleration (random disturbances; unweighted and W_k)",
              {"f_Hz"}, {}, 0, {}, "", "l", {}};
-  const double sim_s = c.num("ride.simulation_s");
+  const double sim_s = c.text("ride.simulation") == "on" ? (maglev ? sim_maglev_s : sim_towed_s) : 0.0;
   const auto steps = static_cast<Index>(std::llround(sim_s / sim_step_s));
   const Index shown = std::min<Index>(steps, figure_rows); // the first figure_rows samples, unthinned
   Figure hist{"ride_time_history", "Seeded simulation: centre vertical acceleration (random disturbances, first 20 s)",
               {"t_s"}, {}, 0, {}, "set xlabel 'time (s)'\nset ylabel 'acceleration (m/s^2)'\nset key top right", "l", {}};
   for (Index k = 0; k < shown; ++k) hist.rows.push_back({static_cast<double>(k) * sim_step_s});
-  std::mt19937_64 rng(static_cast<std::uint64_t>(c.integer("ride.seed")));
+  Figure gust_fig{"ride_gust_response", "Discrete (1 - cos) gust met from rest: centre vertical acceleration",
+                  {"t_s", "gust (" + lu + "/s)"}, {}, 0, {},
+                  "set xlabel 'time (s)'\nset ylabel 'acceleration (m/s^2)'\nset key top right", "l", {}};
+  std::mt19937_64 rng(sim_seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   double psd_max = 0.0;
 
@@ -403,7 +483,7 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
     MatrixXd bb = MatrixXd::Zero(cr.F.rows(), 1), bc = MatrixXd::Zero(1, cr.F.rows());
     bb.topRows(np) = p.G.col(p.bode_channel);
     bc(0, p.bode_state) = 1.0;
-    const double bode_db = 20.0 * std::log10(ctl::hinf_norm(cr.F, bb, bc, MatrixXd::Zero(1, 1)));
+    const double bode_db = 20.0 * std::log10(Response({cr.F, bb, bc, MatrixXd::Zero(1, 1)}, 0.1, 100.0).peak());
     // The discrete gust met at the vehicle speed, from rest.
     const ctl::StateSpace gl = direct_loop(p, cr, p.gust_channel);
     const double gust_s = 2.0 * gust_h / speed;
@@ -413,6 +493,11 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
     for (Index k = 0; k < ng; ++k) ug(k, 0) = rd::one_minus_cosine_gust(gust_u, gust_h, speed * static_cast<double>(k) * h);
     const auto tr = ctl::simulate_zoh(gl.A, gl.B, gl.C.bottomRows(3), gl.D.bottomRows(3), ug, h);
     gust_peak = tr.y.cwiseAbs().colwise().maxCoeff().transpose() * to_si;
+    if (gust_fig.rows.empty())
+      for (Index k = 0; k < ng; k += gust_thin) gust_fig.rows.push_back({static_cast<double>(k) * h, ug(k, 0)});
+    gust_fig.columns.push_back(d.name + ": a centre (m/s^2)");
+    gust_fig.y.push_back(static_cast<int>(gust_fig.columns.size() - 1));
+    for (Index k = 0, i = 0; k < ng; k += gust_thin, ++i) gust_fig.rows[static_cast<std::size_t>(i)].push_back(tr.y(k, 1) * to_si);
 
     r["state_rms"] = named(p.states, cov.rms.head(np));
     r["control_rms_rad"] = named(d.controls, cov.rms.segment(np, nu));
@@ -429,7 +514,8 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
 
     // PSD of the centre acceleration: 2 sum_j |H_j(j 2 pi f)|^2 per Hz for unit white inputs.
     const ctl::StateSpace centre = row(loop, acc0 + 1);
-    const auto fr = ctl::frequency_response(centre.A, centre.B, centre.C, centre.D, 2.0 * std::numbers::pi * f_hz);
+    const VectorXd gain = Response(centre, 2.0 * std::numbers::pi * f_hz(0), 2.0 * std::numbers::pi * f_hz(f_hz.size() - 1))
+                              .power(2.0 * std::numbers::pi * f_hz);
     const std::size_t col = psd.columns.size();
     psd.columns.push_back(d.name + ": a centre");
     psd.columns.push_back(d.name + ": W_k a centre");
@@ -437,7 +523,7 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
     psd.y.push_back(static_cast<int>(col + 1));
     for (Index k = 0; k < f_hz.size(); ++k) {
       if (psd.rows.size() <= static_cast<std::size_t>(k)) psd.rows.push_back({f_hz(k)});
-      const double s = 2.0 * fr.values[static_cast<std::size_t>(k)].cwiseAbs2().sum() * to_si * to_si;
+      const double s = 2.0 * gain(k) * to_si * to_si;
       psd.rows[static_cast<std::size_t>(k)].push_back(s);
       psd.rows[static_cast<std::size_t>(k)].push_back(s * std::norm(walters::maglev::iso2631_wk(f_hz(k))));
       psd_max = std::max(psd_max, s);
@@ -453,10 +539,16 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
       const std::size_t hcol = hist.columns.size();
       hist.columns.push_back(d.name + ": a centre (m/s^2)");
       hist.y.push_back(static_cast<int>(hcol));
+      VectorXd e(dd.noise.cols()), next(x.size());
+      Eigen::Vector3d a;
       for (Index k = 0; k < steps; ++k) {
-        samples.row(k) = (cacc * x).transpose() * to_si;
+        a.noalias() = cacc * x;
+        samples.row(k) = a.transpose() * to_si;
         if (k < shown) hist.rows[static_cast<std::size_t>(k)].push_back(samples(k, 1));
-        x = dd.phi * x + draw(dd.noise, rng, normal);
+        for (Index i = 0; i < e.size(); ++i) e(i) = normal(rng);
+        next.noalias() = dd.phi * x;
+        next.noalias() += dd.noise * e;
+        x.swap(next);
       }
       const SimStats ss = batch_stats(samples);
       double zmax = 0.0;
@@ -466,7 +558,7 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
       }
       r["simulation"] = {{"duration_s", sim_s},
                          {"step_s", sim_step_s},
-                         {"seed", c.integer("ride.seed")},
+                         {"seed", sim_seed},
                          {"batches", batches},
                          {"acceleration_rms_m_s2", stations(ss.rms)},
                          {"standard_error_m_s2", stations(ss.se)},
@@ -492,12 +584,14 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
   psd.setup = std::string(psd_max > 0.0 ? "set logscale xy\n" : "set logscale x\n") +
               "set xlabel 'frequency (Hz)'\nset ylabel 'PSD ((m/s^2)^2/Hz)'\nset key bottom left";
   if (available > 0) out.figures.push_back(psd);
+  if (available > 0) out.figures.push_back(gust_fig);
   if (available > 0 && steps > 0) out.figures.push_back(hist);
   md += "\nRandom part: " + std::string(maglev ? "ISO 8608 roughness and " : "") + "Dryden vertical turbulence" +
         (maglev ? "; periodic part: the guideway sag between supports, at " + num(fundamental / (2.0 * std::numbers::pi), 4) + " Hz" : "") +
         ". W_k is ISO 2631-1's vertical weighting; W_d (lateral) is not computed: " + j["W_d"]["reason"].get<std::string>() +
         ". Gust: the (1 − cos) vertical gust of " + num(gust_u) + " " + lu + "/s over " + num(gust_h) + " " + lu +
-        ". Figures: `figures/ride_psd`" + (steps > 0 ? ", `figures/ride_time_history`" : "") + ".\n";
+        ". Figures: `figures/ride_psd`, `figures/ride_gust_response`" +
+        (steps > 0 ? ", `figures/ride_time_history`" : " (no seeded simulation: ride.simulation = \"off\")") + ".\n";
   out.markdown = md;
   return out;
 }

@@ -85,7 +85,7 @@ void check_simulation(const nlohmann::ordered_json& r, const std::string& study)
 }
 
 void towed(const std::filesystem::path& file) {
-  const std::vector<Override> base_set{{"ride.simulation_s", "600"}};
+  const std::vector<Override> base_set{{"ride.simulation", "on"}};
   const Case c = load_case(file, base_set);
   const auto r = run_study(c).result;
   const MatrixXd a = matrix(r.at("A")), b = matrix(r.at("B")), l = matrix(r.at("L"));
@@ -106,19 +106,19 @@ void towed(const std::filesystem::path& file) {
               "towed eta_and_xi w RMS = library");
   check_simulation(r, "towed");
 
-  const auto zero = run(file, {{"turbulence.intensity_m_s", "0"}, {"ride.simulation_s", "0"}});
+  const auto zero = run(file, {{"turbulence.intensity_m_s", "0"}, {"ride.simulation", "off"}});
   for (const char* st : {"front", "centre", "rear"})
     expect(acc(zero, "eta_only", "wk_rms_m_s2", st) == 0.0 && acc(zero, "eta_only", "acceleration_rms_m_s2", st) == 0.0,
            std::string("towed: zero turbulence gives zero RMS at ") + st);
   const auto twice = run(file, {{"turbulence.intensity_m_s", text(2.0 * c.num("turbulence.intensity_m_s"))},
-                                {"ride.simulation_s", "0"}});
+                                {"ride.simulation", "off"}});
   for (const char* st : {"front", "centre", "rear"})
     expect_near(acc(twice, "eta_only", "wk_rms_m_s2", st), 2.0 * acc(r, "eta_only", "wk_rms_m_s2", st), 1e-9,
                 std::string("towed: doubled turbulence doubles the W_k RMS at ") + st);
 }
 
 void maglev(const std::filesystem::path& file) {
-  const Case c = load_case(file, {{"ride.simulation_s", "60"}});
+  const Case c = load_case(file, {{"ride.simulation", "on"}});
   const auto r = run_study(c).result;
   const MatrixXd a = matrix(r.at("A")), b = matrix(r.at("B")), g = matrix(r.at("G")), k = matrix(r.at("K"));
   const double v = c.num("vehicle.speed_ft_s"), ft = 0.3048;
@@ -142,7 +142,7 @@ void maglev(const std::filesystem::path& file) {
   expect_near(r.at("ride").at("designs").at("lqr").at("state_rms").at("z").get<double>(), z_rms, 1e-9, "maglev lqr z RMS = library");
   check_simulation(r, "maglev");
 
-  const std::vector<Override> quiet{{"ride.simulation_s", "0"}};
+  const std::vector<Override> quiet{{"ride.simulation", "off"}};
   auto with = [&](std::vector<Override> o) {
     o.insert(o.end(), quiet.begin(), quiet.end());
     return run(file, o);
