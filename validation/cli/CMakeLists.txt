@@ -128,6 +128,15 @@ if(WALTERS_BUILD_TESTS)
                    MODE check CASE ${WALTERS_CASES_DIR}/ring_wing.toml ARGS "--set|measured.file=\".\"")
   walters_cli_test(bad.points_too_many 1 "key 'gust_response.points' must be in \\[2, 1e\\+05\\], got 1e\\+08"
                    MODE check CASE ${towed} ARGS "--set|gust_response.points=100000000")
+  # the disturbance sections: bounded inputs, cross-key rule, check as run
+  walters_cli_test(bad.turbulence_negative 1 "key 'turbulence.intensity_m_s' must be in \\[0, 30.48\\], got -1"
+                   MODE check CASE ${towed} ARGS "--set|turbulence.intensity_m_s=-1")
+  walters_cli_test(bad.roughness_cut_on 1 "maglev.toml:[0-9]+: key 'roughness.cut_on_per_m' must be in .0, 0.1., got 0"
+                   MODE check BASE ${WALTERS_CASES_DIR}/maglev.toml FROM "cut_on_per_m = 0.01" TO "cut_on_per_m = 0")
+  walters_cli_test(bad.sag_above_span 1 "key 'guideway.sag_ft' must be <= guideway.span_ft / 100 = 0.2 \\(a small deflection of the span\\), got 0.5"
+                   MODE check CASE ${WALTERS_CASES_DIR}/maglev.toml ARGS "--set|guideway.span_ft=20|--set|guideway.sag_ft=0.5")
+  walters_cli_test(bad.simulation_choice 1 "key 'ride.simulation' must be one of"
+                   MODE check CASE ${towed} ARGS "--set|ride.simulation=yes")
   walters_cli_test(bad.tow_arm_removed 1 "unknown key 'mass.tow_arm_c2_m'" MODE check CASE ${towed} ARGS "--set|mass.tow_arm_c2_m=0.1")
   # good runs
   walters_cli_test(good.check 0 "valid case of study \"towed\"" MODE check CASE ${towed})

@@ -324,7 +324,7 @@ void add_to_schema(Schema& s, Vehicle v) {
                           "shape of each span's sag: the elastic curve of a simply supported beam under uniform load "
                           "(40 harmonics), or one harmonic (1 - cos)"));
   }
-  s.keys.push_back(number("gust.amplitude" + lk + "_s", lu + "/s", {-60.0 / ft * len, 60.0 / ft * len, false, false}, 10.0 * len,
+  s.keys.push_back(number("gust.amplitude" + lk + "_s", lu + "/s", {maglev ? -200.0 : -60.0, maglev ? 200.0 : 60.0, false, false}, 10.0 * len,
                           "amplitude U_m of the discrete vertical gust U(s) = U_m/2 (1 - cos(pi s/H)), 0 <= s <= 2H "
                           "(FAR 25.341(a) shape; project choice 10 ft/s)"));
   s.keys.push_back(number("gust.gradient_distance" + lk, lu, {1.0 * len, 1e4 * len, false, false}, 100.0 * len,
@@ -429,7 +429,7 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
   // Frequency grid of the PSD figure and the simulation's settings.
   const VectorXd f_hz = ctl::logspace_omega(0.05, 50.0, 150);
   Figure psd{"ride_psd",
-             "PSD of the centre vertical acceleration (random disturbances; unweighted and W_k)",
+             "W_k-weighted PSD of the centre vertical acceleration (random disturbances; the CSV also holds the unweighted PSD)",
              {"f_Hz"}, {}, 0, {}, "", "l", {}};
   const double sim_s = c.text("ride.simulation") == "on" ? (maglev ? sim_maglev_s : sim_towed_s) : 0.0;
   const auto steps = static_cast<Index>(std::llround(sim_s / sim_step_s));
@@ -519,8 +519,7 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
     const std::size_t col = psd.columns.size();
     psd.columns.push_back(d.name + ": a centre");
     psd.columns.push_back(d.name + ": W_k a centre");
-    psd.y.push_back(static_cast<int>(col));
-    psd.y.push_back(static_cast<int>(col + 1));
+    psd.y.push_back(static_cast<int>(col + 1)); // the weighted curve drawn (a sweep overlays 8 runs), both in the CSV
     for (Index k = 0; k < f_hz.size(); ++k) {
       if (psd.rows.size() <= static_cast<std::size_t>(k)) psd.rows.push_back({f_hz(k)});
       const double s = 2.0 * gain(k) * to_si * to_si;

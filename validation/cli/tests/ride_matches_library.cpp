@@ -3,6 +3,8 @@
 //     (walters::ride::covariance_response) of the closed loop rebuilt here from the run's own
 //     result.json matrices (A, B, G or L, K) and the case's disturbance inputs (relative 1e-9:
 //     the same Lyapunov equation assembled independently, rounding only).
+//     Its Bode peak equals walters::control::hinf_norm() of the same loop's |w/w_F| or |z/z_T|
+//     (1e-6 dB: a grid search refined by golden section against the exact norm).
 //  2. The seeded simulation agrees with the covariance within 4 of its standard errors at every
 //     station of every design (batch means; the bound of validation/programs/ride_quality.cpp).
 //  3. Metamorphic (linearity of the loop in the disturbance): zero intensity gives zero RMS;
@@ -13,6 +15,7 @@
 #include "case.hpp"
 #include "study.hpp"
 
+#include "walters/control/hinf.hpp"
 #include "walters/ride/covariance.hpp"
 #include "walters/ride/dryden.hpp"
 #include "walters/ride/guideway.hpp"
@@ -104,6 +107,11 @@ void towed(const std::filesystem::path& file) {
   expect_near(acc(r, "eta_and_xi", "acceleration_rms_m_s2", "centre"), a_c, 1e-9, "towed eta_and_xi centre acceleration RMS = library");
   expect_near(r.at("ride").at("designs").at("eta_and_xi").at("state_rms").at("w").get<double>(), w_rms, 1e-9,
               "towed eta_and_xi w RMS = library");
+  MatrixXd e_w = MatrixXd::Zero(1, 6);
+  e_w(0, 1) = 1.0;
+  const double bode = 20.0 * std::log10(walters::control::hinf_norm(a - b * k, l, e_w, MatrixXd::Zero(1, 1)));
+  const double got = r.at("ride").at("designs").at("eta_and_xi").at("bode_peak_dB").get<double>();
+  expect(std::abs(got - bode) < 1e-6, "towed eta_and_xi Bode peak " + std::to_string(got) + " dB = hinf_norm " + std::to_string(bode));
   check_simulation(r, "towed");
 
   const auto zero = run(file, {{"turbulence.intensity_m_s", "0"}, {"ride.simulation", "off"}});
@@ -140,6 +148,11 @@ void maglev(const std::filesystem::path& file) {
   const auto [a_c, z_rms] = library_rms(f, bn, m_rate, MatrixXd::Zero(1, n), 0);
   expect_near(acc(r, "lqr", "acceleration_rms_m_s2", "centre"), a_c * ft, 1e-9, "maglev lqr centre acceleration RMS = library");
   expect_near(r.at("ride").at("designs").at("lqr").at("state_rms").at("z").get<double>(), z_rms, 1e-9, "maglev lqr z RMS = library");
+  MatrixXd e_z = MatrixXd::Zero(1, n);
+  e_z(0, 0) = 1.0;
+  const double bode = 20.0 * std::log10(walters::control::hinf_norm(a - b * k, g.col(0), e_z, MatrixXd::Zero(1, 1)));
+  const double got = r.at("ride").at("designs").at("lqr").at("bode_peak_dB").get<double>();
+  expect(std::abs(got - bode) < 1e-6, "maglev lqr Bode peak " + std::to_string(got) + " dB = hinf_norm " + std::to_string(bode));
   check_simulation(r, "maglev");
 
   const std::vector<Override> quiet{{"ride.simulation", "off"}};
