@@ -339,8 +339,8 @@ void add_to_schema(Schema& s, Vehicle v) {
                             ") confirms the covariance RMS within its sampling error and gives the figure "
                             "ride_time_history; off (the default, so that sweeps stay fast): none"));
 
-  const std::string st = maglev ? "passenger stations (front +ride.station_ft, centre at the c.g., rear -ride.station_ft; "
-                                  "the rear on the aft half, which bends)"
+  const std::string st = maglev ? "front +ride.station_ft, centre at the c.g., rear -ride.station_ft (the passengers; "
+                                  "the rear on the aft half, which bends"
                                 : "fore ring (l_F ahead), c.g. and aft ring (l behind, on the aft body) as front, centre, rear";
   s.results.push_back(
       {"ride", "m/s^2, case units",
