@@ -339,8 +339,8 @@ void add_to_schema(Schema& s, Vehicle v) {
                             ") confirms the covariance RMS within its sampling error and gives the figure "
                             "ride_time_history; off (the default, so that sweeps stay fast): none"));
 
-  const std::string st = maglev ? "front +ride.station_ft, centre at the c.g., rear -ride.station_ft (the passengers; "
-                                  "the rear on the aft half, which bends"
+  const std::string st = maglev ? "the passengers: front +ride.station_ft, centre at the c.g., rear -ride.station_ft on "
+                                  "the aft half, which bends"
                                 : "fore ring (l_F ahead), c.g. and aft ring (l behind, on the aft body) as front, centre, rear";
   s.results.push_back(
       {"ride", "m/s^2, case units",
@@ -356,7 +356,7 @@ void add_to_schema(Schema& s, Vehicle v) {
            "), wk_rms_m_s2 (ISO 2631-1 W_k-weighted, random and periodic together; also wk_random_rms_m_s2" +
            std::string(maglev ? ", wk_periodic_rms_m_s2" : "") +
            "), worst_station, worst_wk_rms_m_s2, comfort_band (ISO 2631-1 Annex C), bode_peak_dB (the thesis's "
-           "judgement: the peak of " + std::string(maglev ? "|z/z_T|" : "|w/w_F|") +
+           "judgement: the peak of the " + std::string(maglev ? "z/z_T" : "w/w_F") + " Bode magnitude" +
            "), gust_peak_acceleration_m_s2 (the discrete gust), simulation (rms, standard_error from " +
            std::to_string(batches) + " batch means, largest_deviation_in_standard_errors; null when ride.simulation is off)"});
   s.results.push_back({"ride.judgements", "-",
@@ -446,8 +446,8 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
 
   nlohmann::ordered_json dj = nlohmann::ordered_json::object();
   std::string md = "### Ride quality (covariance analysis; ISO 2631-1 W_k)\n\n";
-  md += "| design | RMS a front / centre / rear (m/s²) | W_k RMS front / centre / rear (m/s²) | comfort band (worst station) | " +
-        p.bode_name + " peak (dB) | gust peak a (m/s²) | simulation / covariance (worst station) |\n|---|---|---|---|---|---|---|\n";
+  md += "| design | RMS a front / centre / rear (m/s²) | W_k RMS front / centre / rear (m/s²) | comfort band (worst station) | peak of " +
+        p.bode_name + " (dB) | gust peak a (m/s²) | simulation / covariance (worst station) |\n|---|---|---|---|---|---|---|\n";
   std::string best_bode, best_wk;
   double best_bode_db = HUGE_VAL, best_wk_v = HUGE_VAL;
   int available = 0;
