@@ -285,6 +285,46 @@ private:
   bool modal_ = false;
 };
 
+// RMS of the stationary response of the three acceleration rows of a single-input loop `s` to
+// the periodic input a sum_k c_k cos(k Omega t), unweighted and W_k-weighted:
+// a sqrt(sum_k |H(jk Omega)|^2 c_k^2 / 2), the weighted one with |W_k(k Omega/2 pi)|^2 (ISO 2631-1
+// Annex A evaluated directly). H by one eigen-decomposition of the loop; the centre row's
+// unweighted value is checked against walters::ride::periodic_rms(), which computes every value
+// when they differ by more than 1e-8 (ill-conditioned eigenvectors).
+struct PeriodicRms {
+  VectorXd plain = VectorXd::Zero(3), weighted = VectorXd::Zero(3);
+};
+
+PeriodicRms periodic_response(const ctl::StateSpace& s, const std::vector<double>& c, double amplitude, double fundamental) {
+  const ctl::StateSpace wk = walters::maglev::iso2631_wk_filter();
+  auto library = [&] {
+    PeriodicRms p;
+    for (Index i = 0; i < 3; ++i) {
+      p.plain(i) = rd::periodic_rms(row(s, i), c, amplitude, fundamental);
+      p.weighted(i) = rd::periodic_rms(rd::cascade(row(s, i), wk), c, amplitude, fundamental);
+    }
+    return p;
+  };
+  const Eigen::ComplexEigenSolver<MatrixXd> es(s.A);
+  if (es.info() != Eigen::Success) return library();
+  const Eigen::MatrixXcd v = es.eigenvectors();
+  const Eigen::VectorXcd right = Eigen::PartialPivLU<Eigen::MatrixXcd>(v).solve(s.B.cast<std::complex<double>>());
+  const Eigen::MatrixXcd left = s.C.cast<std::complex<double>>() * v;
+  VectorXd sum = VectorXd::Zero(3), sum_w = VectorXd::Zero(3);
+  for (std::size_t k = 1; k < c.size(); ++k) {
+    if (c[k] == 0.0) continue;
+    const double w = static_cast<double>(k) * fundamental;
+    const Eigen::VectorXcd h =
+        left * (right.array() / (std::complex<double>(0.0, w) - es.eigenvalues().array())).matrix() + s.D.col(0).cast<std::complex<double>>();
+    const VectorXd g = h.cwiseAbs2() * (c[k] * c[k] / 2.0);
+    sum += g;
+    sum_w += g * std::norm(walters::maglev::iso2631_wk(w / (2.0 * std::numbers::pi)));
+  }
+  PeriodicRms p{std::abs(amplitude) * sum.cwiseSqrt(), std::abs(amplitude) * sum_w.cwiseSqrt()};
+  const double check = rd::periodic_rms(row(s, 1), c, amplitude, fundamental);
+  return std::abs(p.plain(1) - check) <= 1e-8 * check ? p : library();
+}
+
 } // namespace
 
 Design state_feedback(std::string name, const MatrixXd& B, std::vector<std::string> controls, const MatrixXd& gain) {
@@ -470,10 +510,9 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
       wk_rand(i) = to_si * rd::covariance_response(rd::cascade(row(loop, acc0 + i), wk), MatrixXd::Identity(loop.B.cols(), loop.B.cols())).rms(0);
     if (maglev) {
       const ctl::StateSpace track = direct_loop(p, cr, p.track_channel);
-      for (Index i = 0; i < 3; ++i) {
-        acc_per(i) = to_si * rd::periodic_rms(row(track, acc0 + i), harmonics, sag, fundamental);
-        wk_per(i) = to_si * rd::periodic_rms(rd::cascade(row(track, acc0 + i), wk), harmonics, sag, fundamental);
-      }
+      const PeriodicRms pr = periodic_response({track.A, track.B, track.C.bottomRows(3), track.D.bottomRows(3)}, harmonics, sag, fundamental);
+      acc_per = to_si * pr.plain;
+      wk_per = to_si * pr.weighted;
     }
     const VectorXd wk_total = (wk_rand.array().square() + wk_per.array().square()).sqrt();
     Index worst = 0;

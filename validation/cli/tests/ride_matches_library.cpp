@@ -148,6 +148,15 @@ void maglev(const std::filesystem::path& file) {
   const auto [a_c, z_rms] = library_rms(f, bn, m_rate, MatrixXd::Zero(1, n), 0);
   expect_near(acc(r, "lqr", "acceleration_rms_m_s2", "centre"), a_c * ft, 1e-9, "maglev lqr centre acceleration RMS = library");
   expect_near(r.at("ride").at("designs").at("lqr").at("state_rms").at("z").get<double>(), z_rms, 1e-9, "maglev lqr z RMS = library");
+  // The periodic part: walters::ride::periodic_rms() of the acceleration z'' = (A - B K)_w x + G_w z_T
+  // at the c.g. for the guideway sag (1e-9).
+  const bool beam = c.text("guideway.span_shape") == "uniform_load_beam";
+  const auto harm = walters::ride::span_deflection_harmonics(beam ? walters::ride::SpanShape::uniform_load_beam
+                                                                  : walters::ride::SpanShape::one_minus_cosine, beam ? 40 : 1);
+  const MatrixXd acl = a - b * k;
+  const walters::control::StateSpace track{acl, g.col(0), acl.row(1), g.block(1, 0, 1, 1)};
+  const double per = walters::ride::periodic_rms(track, harm, -c.num("guideway.sag_ft"), 2.0 * std::acos(-1.0) * v / c.num("guideway.span_ft"));
+  expect_near(acc(r, "lqr", "periodic_acceleration_rms_m_s2", "centre"), per * ft, 1e-9, "maglev lqr centre periodic RMS = library");
   MatrixXd e_z = MatrixXd::Zero(1, n);
   e_z(0, 0) = 1.0;
   const double bode = 20.0 * std::log10(walters::control::hinf_norm(a - b * k, g.col(0), e_z, MatrixXd::Zero(1, 1)));
