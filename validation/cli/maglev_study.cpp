@@ -389,7 +389,10 @@ Outcome run_maglev(const Case& c) {
   // Ride quality under the disturbance sections: accelerations z'' - x q' at x = +station
   // (front) and 0 (centre); the rear (x = -station) on the aft half, z'' - x (q' - nu').
   const double ls = c.num("ride.station_ft");
-  ride_section::Plant rp{lin.A, lin.G, Eigen::MatrixXd::Zero(3, n), Eigen::MatrixXd::Zero(3, n), 0.3048, states, 0, 1, 0, 0, "z/z_T"};
+  ride_section::Plant rp{lin.A, lin.G, Eigen::MatrixXd::Zero(3, n), Eigen::MatrixXd::Zero(3, n), 0.3048, states, 0, 1, 0, 0, "z/z_T", ""};
+  const bool lateral_stable = std::all_of(lateral_modes.begin(), lateral_modes.end(), [](const auto& md) { return md.stable; });
+  rp.w_d_reason = std::string("the designs act on the longitudinal motion only; the lateral model (field lateral) has no design") +
+                  (lateral_stable ? "" : ", and its open loop is unstable, so it has no stationary lateral acceleration to weight");
   rp.acc_rate.col(1).setOnes();
   rp.acc_rate(0, 3) = -ls;
   rp.acc_rate(2, 3) = ls;

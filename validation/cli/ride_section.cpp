@@ -462,9 +462,7 @@ RideOutcome evaluate(const Case& c, Vehicle v, const Plant& p, const std::vector
   j["stations"] = maglev ? nlohmann::ordered_json{{"front_ft", st[0]}, {"centre_ft", st[1]}, {"rear_ft", st[2]}}
                          : nlohmann::ordered_json{{"front", "fore ring"}, {"centre", "c.g."}, {"rear", "aft ring"}};
   j["W_d"] = {{"computed", false},
-              {"reason", maglev ? "the designs act on the longitudinal motion only; the lateral model (field lateral) is an "
-                                  "open loop without a design, so no designed lateral acceleration exists to weight"
-                                : "the towed model, Eq. (3.75), is longitudinal: it has no lateral acceleration"}};
+              {"reason", p.w_d_reason}};
 
   // Frequency grid of the PSD figure and the simulation's settings.
   const VectorXd f_hz = ctl::logspace_omega(0.05, 50.0, 150);

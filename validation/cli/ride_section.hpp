@@ -43,6 +43,7 @@ struct Plant {
   Eigen::Index bode_state = 0;         ///< state of the thesis's Bode plot (z or w)
   Eigen::Index bode_channel = 0;       ///< its input column of G (z_T or w_F)
   std::string bode_name;               ///< "z/z_T" or "w/w_F"
+  std::string w_d_reason;              ///< why W_d (lateral) is not computed
 };
 
 /// A design u = K(y), y = Cy x, acting through the columns B of the plant's controls.

@@ -511,7 +511,8 @@ Outcome run_towed(const Case& c) {
   // Ride quality under the disturbance sections: normal acceleration w' - U0 q at the c.g., at
   // the fore ring (l_F ahead) - l_F q', at the aft ring (l behind, aft body) + l (q' - nu').
   ride_section::Plant rp{s.A, s.L, Eigen::MatrixXd::Zero(3, 6), Eigen::MatrixXd::Zero(3, 6), 1.0,
-                         {"u", "w", "theta", "q", "delta", "nu"}, -1, 0, 1, 0, "w/w_F"};
+                         {"u", "w", "theta", "q", "delta", "nu"}, -1, 0, 1, 0, "w/w_F", ""};
+  rp.w_d_reason = "the towed model, Eq. (3.75), is longitudinal: it has no lateral acceleration";
   rp.acc_rate.col(1).setOnes();
   rp.acc_state.col(3).setConstant(-t.flight.u0);
   rp.acc_rate(0, 3) = -t.geometry.l_F;
