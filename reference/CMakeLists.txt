@@ -39,6 +39,9 @@ add_library(walters::walters ALIAS walters)
 # The sanitized copy (WALTERS_SANITIZE_TESTS, the ci preset): the same sources with
 # AddressSanitizer + UndefinedBehaviorSanitizer at WALTERS_SANITIZED_OPTIMISATION; the unit
 # tests and derivation checks link it, every other program links `walters`. It is not installed.
+# -O0 (measured on the control topic, the largest: Clang compiles it with ASan in 40 % of the
+# -O1 time; the sanitized tests then take about twice the CPU time, less in all than -O1's
+# compile).
 set(WALTERS_SANITIZED_OPTIMISATION "-O0" CACHE STRING
     "Optimisation flag of the sanitized copy of the library (WALTERS_SANITIZE_TESTS)")
 if(WALTERS_SANITIZE_TESTS AND NOT WALTERS_SANITIZE)
