@@ -1,5 +1,6 @@
 #include "walters/control/frequency_response.hpp"
-#include "walters/linalg/lapack.hpp"
+
+#include "hessenberg_response.hpp"
 
 #include "validate.hpp"
 #include "walters/error.hpp"
@@ -21,54 +22,6 @@ void check_index(const FrequencyResponse& f, Eigen::Index out, Eigen::Index in) 
     throw dimension_error(frequency_response_ref, "index out of range",
                           "(out, in) must index a " + std::to_string(p) + "x" + std::to_string(m) +
                               " response, got (" + std::to_string(out) + ", " + std::to_string(in) + ")");
-}
-
-// a / b by Smith's algorithm (no overflow of |b|^2; b finite and non-zero).
-inline std::complex<double> smith_divide(std::complex<double> a, std::complex<double> b) {
-  const double br = b.real(), bi = b.imag();
-  if (std::abs(br) >= std::abs(bi)) {
-    const double r = bi / br, d = br + bi * r;
-    return {(a.real() + a.imag() * r) / d, (a.imag() - a.real() * r) / d};
-  }
-  const double r = br / bi, d = bi + br * r;
-  return {(a.real() * r + a.imag()) / d, (a.imag() * r - a.real()) / d};
-}
-
-// Solves (s I - H) X = Y in place for upper Hessenberg H (partial pivoting between adjacent
-// rows, by |re| + |im| as LAPACK's cabs1). Returns the smallest |pivot|. The divisions and
-// the back substitution are written out: the library calls of C's complex division and
-// multiplication (__divdc3, __muldc3) cost more than the whole O(n^2) solve.
-double hessenberg_solve(const Eigen::MatrixXd& h, std::complex<double> s, Eigen::MatrixXcd& m,
-                        Eigen::MatrixXcd& y) {
-  const Eigen::Index n = h.rows();
-  m = -h.cast<std::complex<double>>();
-  m.diagonal().array() += s;
-  auto cabs1 = [](std::complex<double> z) { return std::abs(z.real()) + std::abs(z.imag()); };
-  for (Eigen::Index k = 0; k + 1 < n; ++k) {
-    if (cabs1(m(k + 1, k)) > cabs1(m(k, k))) {
-      m.row(k).tail(n - k).swap(m.row(k + 1).tail(n - k));
-      y.row(k).swap(y.row(k + 1));
-    }
-    if (m(k + 1, k) == 0.0) continue;
-    const std::complex<double> l = smith_divide(m(k + 1, k), m(k, k));
-    m.row(k + 1).tail(n - k - 1) -= l * m.row(k).tail(n - k - 1);
-    m(k + 1, k) = 0.0;
-    y.row(k + 1) -= l * y.row(k);
-  }
-  double smallest = std::numeric_limits<double>::infinity();
-  for (Eigen::Index k = 0; k < n; ++k) smallest = std::min(smallest, std::abs(m(k, k)));
-  if (smallest == 0.0) return 0.0;
-  for (Eigen::Index j = 0; j < y.cols(); ++j)
-    for (Eigen::Index k = n - 1; k >= 0; --k) {
-      double re = y(k, j).real(), im = y(k, j).imag();
-      for (Eigen::Index i = k + 1; i < n; ++i) {
-        const std::complex<double> a = m(k, i), x = y(i, j);
-        re -= a.real() * x.real() - a.imag() * x.imag();
-        im -= a.real() * x.imag() + a.imag() * x.real();
-      }
-      y(k, j) = smith_divide({re, im}, m(k, k));
-    }
-  return smallest;
 }
 
 } // namespace
@@ -93,28 +46,15 @@ FrequencyResponse frequency_response(const Eigen::MatrixXd& a, const Eigen::Matr
   detail::require_finite(frequency_response_ref, "D", d);
   detail::require_finite(frequency_response_ref, "omega", omega);
 
-  const linalg::Hessenberg hess = linalg::hessenberg(a);
-  const Eigen::MatrixXd& h = hess.H;
-  const Eigen::MatrixXd& p = hess.Q;
-  const Eigen::MatrixXcd bt = (p.transpose() * b).cast<std::complex<double>>();
-  const Eigen::MatrixXcd ct = (c * p).cast<std::complex<double>>();
-  const Eigen::MatrixXcd dc = d.cast<std::complex<double>>();
-  const double scale = std::max(a.norm(), omega.size() ? omega.cwiseAbs().maxCoeff() : 0.0);
-  const double floor = static_cast<double>(n) * std::numeric_limits<double>::epsilon() *
-                       std::max(scale, std::numeric_limits<double>::min());
-
+  detail::HessenbergResponse response(a, b, c, d);
+  const double omega_max = omega.size() ? omega.cwiseAbs().maxCoeff() : 0.0;
   FrequencyResponse out;
   out.omega = omega;
   out.values.reserve(static_cast<std::size_t>(omega.size()));
-  Eigen::MatrixXcd work(n, n), x(n, b.cols());
   for (Eigen::Index k = 0; k < omega.size(); ++k) {
-    x = bt;
-    const double pivot = hessenberg_solve(h, {0.0, omega(k)}, work, x);
-    if (!(pivot > floor))
-      throw convergence_error(frequency_response_ref, "j omega is an eigenvalue of A",
-                              "omega = " + detail::fmt(omega(k)) + " rad/s: smallest pivot " +
-                                  detail::fmt(pivot));
-    out.values.push_back(ct * x + dc);
+    Eigen::MatrixXcd g;
+    response.checked_at(omega(k), omega_max, g);
+    out.values.push_back(std::move(g));
   }
   return out;
 }

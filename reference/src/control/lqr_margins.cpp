@@ -1,6 +1,7 @@
 #include "walters/control/lqr_margins.hpp"
 #include "walters/linalg/lapack.hpp"
 
+#include "hessenberg_response.hpp"
 #include "validate.hpp"
 #include "walters/control/errors.hpp"
 #include "walters/control/frequency_response.hpp"
@@ -38,12 +39,6 @@ bool hurwitz_c(const Eigen::MatrixXcd& m) {
   return (linalg::complex_eigenvalues(m).real().array() < 0.0).all();
 }
 
-// l(j w) of the single loop (ai, bi, gi).
-cd loop_at(const Eigen::MatrixXd& ai, const Eigen::MatrixXd& bi, const Eigen::MatrixXd& gi, double w) {
-  const Eigen::VectorXd om = Eigen::VectorXd::Constant(1, w);
-  return frequency_response(ai, bi, gi, Eigen::MatrixXd::Zero(1, 1), om).values[0](0, 0);
-}
-
 // Bisection for a sign change of f between w0 and w1.
 template <class F> double bisect(F&& f, double w0, double w1) {
   double f0 = f(w0);
@@ -58,6 +53,22 @@ template <class F> double bisect(F&& f, double w0, double w1) {
     }
   }
   return 0.5 * (w0 + w1);
+}
+
+double cabs1(cd z) { return std::abs(z.real()) + std::abs(z.imag()); }
+
+// l_i(j w) of a two-input loop from L(j w), the other loop j closed:
+// l_i = L_ii - L_ij L_ji / (1 + L_jj). False when the rounding of that formula could exceed
+// 1e4 eps max(1, |l_i|) (cancellation, or 1 + L_jj near 0): the caller evaluates l_i directly.
+bool channel_from_full_loop(const Eigen::MatrixXcd& l, Eigen::Index i, cd& li) {
+  const Eigen::Index j = 1 - i;
+  const cd den = 1.0 + l(j, j);
+  const double den_size = cabs1(den);
+  if (!(den_size > 0.0)) return false;
+  const cd term = (l(i, j) * l(j, i)) / den;
+  li = l(i, i) - term;
+  const double bound = cabs1(l(i, i)) + cabs1(term) * (2.0 + (1.0 + cabs1(l(j, j))) / den_size);
+  return std::isfinite(bound) && bound <= 1e4 * std::max(1.0, cabs1(li));
 }
 } // namespace
 
@@ -98,24 +109,62 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
   const Eigen::MatrixXd lt_inv = lt.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(m, m));
   const bool a_singular_at_zero = linalg::rank(a) < n;
   const Eigen::VectorXd grid_l = a_singular_at_zero ? Eigen::VectorXd(omega) : grid;
-  const auto lfull = frequency_response(a, b, g, Eigen::MatrixXd::Zero(m, m), grid_l);
+  const Eigen::Index offset = a_singular_at_zero ? 0 : 1; // grid_l(k + offset) = omega(k)
+  const double omega_max = omega(omega.size() - 1);
+
+  // Each channel's loop l_i, broken at input i with the other inputs closed.
+  struct Channel {
+    Eigen::MatrixXd ai, bi, gi;
+    detail::HessenbergResponse response;
+    std::vector<cd> l; // l_i(j omega_k)
+  };
+  std::vector<Channel> loops;
+  loops.reserve(static_cast<std::size_t>(m));
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const Eigen::MatrixXd bi = b.col(i), gi = g.row(i);
+    const Eigen::MatrixXd ai = acl + bi * gi; // all loops closed except loop i
+    loops.push_back({ai, bi, gi, detail::HessenbergResponse(ai, bi, gi, Eigen::MatrixXd::Zero(1, 1)), {}});
+    loops.back().l.resize(static_cast<std::size_t>(omega.size()));
+  }
+  Eigen::MatrixXcd one(1, 1);
+  const auto direct = [&](Channel& ch, double w) {
+    ch.response.checked_at(w, omega_max, one);
+    return one(0, 0);
+  };
+
+  // One pass over the grid: L(j w) of the full loop, its return difference, and from it each
+  // channel's l_i (m = 1: l_1 = L; m = 2: channel_from_full_loop(); else evaluated directly).
+  detail::HessenbergResponse full(a, b, g, Eigen::MatrixXd::Zero(m, m));
   out.min_return_difference = inf;
   const Eigen::MatrixXcd ltc = lt.cast<cd>(), lt_invc = lt_inv.cast<cd>();
-  Eigen::MatrixXcd f(m, m);
-  for (std::size_t k = 0; k < lfull.values.size(); ++k) {
-    f.noalias() = ltc * (Eigen::MatrixXcd::Identity(m, m) + lfull.values[k]) * lt_invc;
+  Eigen::MatrixXcd lk(m, m), ipl(m, m), tmp(m, m), f(m, m);
+  for (Eigen::Index k = 0; k < grid_l.size(); ++k) {
+    full.checked_at(grid_l(k), omega_max, lk);
+    ipl = lk;
+    ipl.diagonal().array() += 1.0;
+    tmp.noalias() = ltc * ipl;
+    f.noalias() = tmp * lt_invc;
     const double s = smallest_singular_value(f);
     if (s < out.min_return_difference) {
       out.min_return_difference = s;
-      out.omega_at_min = grid_l(static_cast<Eigen::Index>(k));
+      out.omega_at_min = grid_l(k);
+    }
+    if (k < offset) continue;
+    const auto q = static_cast<std::size_t>(k - offset);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      auto& ch = loops[static_cast<std::size_t>(i)];
+      if (m == 1) ch.l[q] = lk(0, 0);
+      else if (m != 2 || !channel_from_full_loop(lk, i, ch.l[q])) ch.l[q] = direct(ch, omega(k - offset));
     }
   }
 
   out.guaranteed_margins_hold = out.min_return_difference >= 1.0 - 1e-9;
   for (Eigen::Index i = 0; i < m; ++i) {
-    const Eigen::MatrixXd bi = b.col(i), gi = g.row(i);
-    const Eigen::MatrixXd ai = acl + bi * gi; // all loops closed except loop i
-    const auto li = frequency_response(ai, bi, gi, Eigen::MatrixXd::Zero(1, 1), omega);
+    auto& loop = loops[static_cast<std::size_t>(i)];
+    const auto loop_at = [&](double w) {
+      loop.response.checked_at(w, std::abs(w), one);
+      return one(0, 0);
+    };
     ChannelMargins ch;
     ch.gain_lower = 0.0;
     ch.gain_upper = inf;
@@ -127,16 +176,16 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
       else ch.gain_upper = std::min(ch.gain_upper, kc);
     };
     // omega = 0 (l(0) real) when A_i is invertible.
-    if (linalg::rank(ai) == n) add_gain(loop_at(ai, bi, gi, 0.0));
+    if (linalg::rank(loop.ai) == n) add_gain(loop_at(0.0));
     for (Eigen::Index k = 0; k + 1 < omega.size(); ++k) {
-      const cd l0 = li.values[static_cast<std::size_t>(k)](0, 0), l1 = li.values[static_cast<std::size_t>(k + 1)](0, 0);
+      const cd l0 = loop.l[static_cast<std::size_t>(k)], l1 = loop.l[static_cast<std::size_t>(k + 1)];
       if ((l0.imag() > 0) != (l1.imag() > 0) && (l0.real() < 0 || l1.real() < 0)) {
-        const double wc = bisect([&](double w) { return loop_at(ai, bi, gi, w).imag(); }, omega(k), omega(k + 1));
-        add_gain(loop_at(ai, bi, gi, wc));
+        const double wc = bisect([&](double w) { return loop_at(w).imag(); }, omega(k), omega(k + 1));
+        add_gain(loop_at(wc));
       }
-      if ((std::abs(l0) > 1.0) != (std::abs(l1) > 1.0)) {
-        const double wc = bisect([&](double w) { return std::abs(loop_at(ai, bi, gi, w)) - 1.0; }, omega(k), omega(k + 1));
-        const double ph = std::abs(std::arg(loop_at(ai, bi, gi, wc))) * 180.0 / std::numbers::pi;
+      if ((std::norm(l0) > 1.0) != (std::norm(l1) > 1.0)) {
+        const double wc = bisect([&](double w) { return std::abs(loop_at(w)) - 1.0; }, omega(k), omega(k + 1));
+        const double ph = std::abs(std::arg(loop_at(wc))) * 180.0 / std::numbers::pi;
         ch.phase_margin_deg = std::min(ch.phase_margin_deg, 180.0 - ph);
       }
     }
