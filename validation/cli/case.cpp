@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <sstream>
+#include <string_view>
 
 namespace walters::cli {
 
@@ -21,16 +22,23 @@ std::string join(const std::vector<std::string>& lines) {
   return out;
 }
 
-std::vector<std::string> segments(const std::string& dotted) {
-  std::vector<std::string> out;
-  std::string part;
-  std::istringstream in(dotted);
-  while (std::getline(in, part, '.')) out.push_back(part);
+// The dot-separated parts of a key, as std::getline splits it: "a..b" has an empty middle
+// part, a trailing '.' adds none.
+template <class Part> std::vector<Part> split_dotted(const std::string& dotted) {
+  std::vector<Part> out;
+  std::size_t begin = 0;
+  while (begin < dotted.size()) {
+    const std::size_t end = std::min(dotted.find('.', begin), dotted.size());
+    out.emplace_back(dotted.data() + begin, end - begin);
+    begin = end + 1;
+  }
   return out;
 }
 
+std::vector<std::string> segments(const std::string& dotted) { return split_dotted<std::string>(dotted); }
+
 bool matches(const std::string& pattern, const std::string& concrete) {
-  const auto p = segments(pattern), c = segments(concrete);
+  const auto p = split_dotted<std::string_view>(pattern), c = split_dotted<std::string_view>(concrete);
   if (p.size() != c.size()) return false;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p[i] != "*" && p[i] != c[i]) return false;

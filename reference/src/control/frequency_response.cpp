@@ -6,6 +6,7 @@
 #include "walters/error.hpp"
 
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -51,10 +52,12 @@ FrequencyResponse frequency_response(const Eigen::MatrixXd& a, const Eigen::Matr
   FrequencyResponse out;
   out.omega = omega;
   out.values.reserve(static_cast<std::size_t>(omega.size()));
-  for (Eigen::Index k = 0; k < omega.size(); ++k) {
-    Eigen::MatrixXcd g;
-    response.checked_at(omega(k), omega_max, g);
-    out.values.push_back(std::move(g));
+  constexpr int batch = detail::HessenbergResponse::max_batch;
+  Eigen::MatrixXcd g[batch];
+  for (Eigen::Index k = 0; k < omega.size(); k += batch) {
+    const int count = static_cast<int>(std::min<Eigen::Index>(batch, omega.size() - k));
+    response.checked_batch(omega.data() + k, count, omega_max, g);
+    for (int b = 0; b < count; ++b) out.values.push_back(std::move(g[b]));
   }
   return out;
 }

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <type_traits>
 
 namespace walters::control::detail {
 
@@ -56,8 +58,8 @@ HessenbergResponse::HessenbergResponse(const Eigen::MatrixXd& a, const Eigen::Ma
   }
   for (Eigen::Index i = 0; i < p_; ++i)
     for (Eigen::Index j = 0; j < n_; ++j) ct_[static_cast<std::size_t>(i * n_ + j)] = ct(i, j);
-  work_.resize(minus_h_.size());
-  x_.resize(bt_.size());
+  work_.resize(minus_h_.size() * max_batch);
+  x_.resize(bt_.size() * max_batch);
 }
 
 double HessenbergResponse::pivot_floor(double omega_max) const {
@@ -65,60 +67,110 @@ double HessenbergResponse::pivot_floor(double omega_max) const {
          std::max(std::max(a_norm_, omega_max), std::numeric_limits<double>::min());
 }
 
-// Solves (j omega I - H) X = P^T B by elimination with partial pivoting between adjacent rows
-// (by |re| + |im|, LAPACK's cabs1), then G = (C P) X + D.
-double HessenbergResponse::at(double omega, Eigen::MatrixXcd& g) {
-  const Eigen::Index n = n_, m = m_;
-  cd* w = work_.data();
-  cd* y = x_.data();
-  std::copy(minus_h_.begin(), minus_h_.end(), work_.begin());
-  std::copy(bt_.begin(), bt_.end(), x_.begin());
-  for (Eigen::Index k = 0; k < n; ++k) w[k * n + k] += cd(0.0, omega);
-  for (Eigen::Index k = 0; k + 1 < n; ++k) {
-    cd* rk = w + k * n;
-    cd* rk1 = rk + n;
-    if (cabs1(rk1[k]) > cabs1(rk[k])) {
-      std::swap_ranges(rk + k, rk + n, rk1 + k);
-      std::swap_ranges(y + k * m, y + (k + 1) * m, y + (k + 1) * m);
-    }
-    if (rk1[k] == 0.0) continue;
-    const cd l = smith_divide(rk1[k], rk[k]);
-    for (Eigen::Index i = k + 1; i < n; ++i) rk1[i] -= mul(l, rk[i]);
-    rk1[k] = 0.0;
-    for (Eigen::Index j = 0; j < m; ++j) y[(k + 1) * m + j] -= mul(l, y[k * m + j]);
+namespace {
+// Solves (j omega_b I - H) X_b = P^T B for `count` <= max_batch frequencies by elimination with
+// partial pivoting between adjacent rows (by |re| + |im|, LAPACK's cabs1), then G_b = (C P) X_b
+// + D. Each step runs for every frequency of the batch in turn: the solves are independent, so
+// the processor overlaps their chains of divisions. N > 0 fixes the order at compile time; N =
+// 0 takes it from `n_dynamic`. Each frequency's arithmetic is that of a solve on its own.
+template <int N>
+void solve(Eigen::Index n_dynamic, Eigen::Index m, Eigen::Index p, const double* omega, int count, const cd* minus_h,
+           const cd* bt, const cd* ct, const Eigen::MatrixXd& d, cd* work, cd* x, double* pivot, Eigen::MatrixXcd* g) {
+  const Eigen::Index n = N > 0 ? N : n_dynamic;
+  const Eigen::Index nn = n * n, nm = n * m;
+  for (int b = 0; b < count; ++b) {
+    cd* w = work + b * nn;
+    std::copy(minus_h, minus_h + nn, w);
+    std::copy(bt, bt + nm, x + b * nm);
+    for (Eigen::Index k = 0; k < n; ++k) w[k * n + k] += cd(0.0, omega[b]);
   }
-  double smallest = std::numeric_limits<double>::infinity();
-  for (Eigen::Index k = 0; k < n; ++k) smallest = std::min(smallest, modulus(w[k * n + k]));
-  if (smallest == 0.0) return 0.0;
+  for (Eigen::Index k = 0; k + 1 < n; ++k)
+    for (int b = 0; b < count; ++b) {
+      cd* rk = work + b * nn + k * n;
+      cd* rk1 = rk + n;
+      cd* y = x + b * nm;
+      if (cabs1(rk1[k]) > cabs1(rk[k])) {
+        std::swap_ranges(rk + k, rk + n, rk1 + k);
+        std::swap_ranges(y + k * m, y + (k + 1) * m, y + (k + 1) * m);
+      }
+      if (rk1[k] == 0.0) continue;
+      const cd l = smith_divide(rk1[k], rk[k]);
+      for (Eigen::Index i = k + 1; i < n; ++i) rk1[i] -= mul(l, rk[i]);
+      rk1[k] = 0.0;
+      for (Eigen::Index j = 0; j < m; ++j) y[(k + 1) * m + j] -= mul(l, y[k * m + j]);
+    }
+  for (int b = 0; b < count; ++b) {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index k = 0; k < n; ++k) smallest = std::min(smallest, modulus(work[b * nn + k * n + k]));
+    pivot[b] = smallest;
+  }
   for (Eigen::Index j = 0; j < m; ++j)
-    for (Eigen::Index k = n - 1; k >= 0; --k) {
-      double re = y[k * m + j].real(), im = y[k * m + j].imag();
-      for (Eigen::Index i = k + 1; i < n; ++i) {
-        const cd a = w[k * n + i], x = y[i * m + j];
-        re -= a.real() * x.real() - a.imag() * x.imag();
-        im -= a.real() * x.imag() + a.imag() * x.real();
+    for (Eigen::Index k = n - 1; k >= 0; --k)
+      for (int b = 0; b < count; ++b) {
+        if (pivot[b] == 0.0) continue;
+        const cd* w = work + b * nn;
+        cd* y = x + b * nm;
+        double re = y[k * m + j].real(), im = y[k * m + j].imag();
+        for (Eigen::Index i = k + 1; i < n; ++i) {
+          const cd a = w[k * n + i], xi = y[i * m + j];
+          re -= a.real() * xi.real() - a.imag() * xi.imag();
+          im -= a.real() * xi.imag() + a.imag() * xi.real();
+        }
+        y[k * m + j] = smith_divide({re, im}, w[k * n + k]);
       }
-      y[k * m + j] = smith_divide({re, im}, w[k * n + k]);
-    }
-  g.resize(p_, m);
-  for (Eigen::Index i = 0; i < p_; ++i)
-    for (Eigen::Index j = 0; j < m; ++j) {
-      double re = d_(i, j), im = 0.0;
-      for (Eigen::Index k = 0; k < n; ++k) {
-        const cd c = ct_[static_cast<std::size_t>(i * n + k)], x = y[k * m + j];
-        re += c.real() * x.real() - c.imag() * x.imag();
-        im += c.real() * x.imag() + c.imag() * x.real();
+  for (int b = 0; b < count; ++b) {
+    if (pivot[b] == 0.0) continue;
+    const cd* y = x + b * nm;
+    g[b].resize(p, m);
+    for (Eigen::Index i = 0; i < p; ++i)
+      for (Eigen::Index j = 0; j < m; ++j) {
+        double re = d(i, j), im = 0.0;
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const cd c = ct[i * n + k], xk = y[k * m + j];
+          re += c.real() * xk.real() - c.imag() * xk.imag();
+          im += c.real() * xk.imag() + c.imag() * xk.real();
+        }
+        g[b](i, j) = {re, im};
       }
-      g(i, j) = {re, im};
-    }
-  return smallest;
+  }
+}
+} // namespace
+
+void HessenbergResponse::at_batch(const double* omega, int count, Eigen::MatrixXcd* g, double* pivot) {
+  if (count < 1 || count > max_batch) throw std::logic_error("HessenbergResponse::at_batch: count out of range");
+  const auto run = [&](auto order) {
+    solve<decltype(order)::value>(n_, m_, p_, omega, count, minus_h_.data(), bt_.data(), ct_.data(), d_,
+                                  work_.data(), x_.data(), pivot, g);
+  };
+  switch (n_) { // the orders of the thesis's models (towed 6, maglev 4 to 8) unrolled
+    case 2: return run(std::integral_constant<int, 2>{});
+    case 3: return run(std::integral_constant<int, 3>{});
+    case 4: return run(std::integral_constant<int, 4>{});
+    case 5: return run(std::integral_constant<int, 5>{});
+    case 6: return run(std::integral_constant<int, 6>{});
+    case 7: return run(std::integral_constant<int, 7>{});
+    case 8: return run(std::integral_constant<int, 8>{});
+    default: return run(std::integral_constant<int, 0>{});
+  }
+}
+
+double HessenbergResponse::at(double omega, Eigen::MatrixXcd& g) {
+  double pivot = 0.0;
+  at_batch(&omega, 1, &g, &pivot);
+  return pivot;
+}
+
+void HessenbergResponse::checked_batch(const double* omega, int count, double omega_max, Eigen::MatrixXcd* g) {
+  double pivot[max_batch];
+  at_batch(omega, count, g, pivot);
+  for (int b = 0; b < count; ++b)
+    if (!(pivot[b] > pivot_floor(omega_max)))
+      throw convergence_error("Section 3.3.3 frequency response", "j omega is an eigenvalue of A",
+                              "omega = " + fmt(omega[b]) + " rad/s: smallest pivot " + fmt(pivot[b]));
 }
 
 void HessenbergResponse::checked_at(double omega, double omega_max, Eigen::MatrixXcd& g) {
-  const double pivot = at(omega, g);
-  if (!(pivot > pivot_floor(omega_max)))
-    throw convergence_error("Section 3.3.3 frequency response", "j omega is an eigenvalue of A",
-                            "omega = " + fmt(omega) + " rad/s: smallest pivot " + fmt(pivot));
+  checked_batch(&omega, 1, omega_max, &g);
 }
 
 } // namespace walters::control::detail

@@ -16,9 +16,16 @@ public:
   HessenbergResponse(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c,
                      const Eigen::MatrixXd& d);
 
+  /// Most frequencies at_batch() takes at once.
+  static constexpr int max_batch = 4;
+
   /// Writes G(j omega) into `g` (resized to p x m) and returns the smallest pivot modulus of the
   /// elimination of (j omega I - H); 0 (and `g` unchanged) when a pivot vanishes.
   double at(double omega, Eigen::MatrixXcd& g);
+
+  /// at() for omega[0..count) (1 <= count <= max_batch) into g[b], smallest pivots into
+  /// pivot[b]; the same numbers as `count` calls of at().
+  void at_batch(const double* omega, int count, Eigen::MatrixXcd* g, double* pivot);
 
   /// The pivot below which j omega counts as an eigenvalue of A: n eps max(||A||_F, omega_max,
   /// the smallest normal number), as frequency_response() uses for a grid whose largest
@@ -28,6 +35,9 @@ public:
   /// As at(), but throws convergence_error (frequency_response()'s) when the smallest pivot is
   /// at or below pivot_floor(omega_max).
   void checked_at(double omega, double omega_max, Eigen::MatrixXcd& g);
+
+  /// checked_at() for omega[0..count) into g[b] (throws for the first failing frequency).
+  void checked_batch(const double* omega, int count, double omega_max, Eigen::MatrixXcd* g);
 
   [[nodiscard]] Eigen::Index order() const { return n_; }
 

@@ -8,6 +8,7 @@
 #include "walters/error.hpp"
 
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -137,24 +138,30 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
   detail::HessenbergResponse full(a, b, g, Eigen::MatrixXd::Zero(m, m));
   out.min_return_difference = inf;
   const Eigen::MatrixXcd ltc = lt.cast<cd>(), lt_invc = lt_inv.cast<cd>();
-  Eigen::MatrixXcd lk(m, m), ipl(m, m), tmp(m, m), f(m, m);
-  for (Eigen::Index k = 0; k < grid_l.size(); ++k) {
-    full.checked_at(grid_l(k), omega_max, lk);
-    ipl = lk;
-    ipl.diagonal().array() += 1.0;
-    tmp.noalias() = ltc * ipl;
-    f.noalias() = tmp * lt_invc;
-    const double s = smallest_singular_value(f);
-    if (s < out.min_return_difference) {
-      out.min_return_difference = s;
-      out.omega_at_min = grid_l(k);
-    }
-    if (k < offset) continue;
-    const auto q = static_cast<std::size_t>(k - offset);
-    for (Eigen::Index i = 0; i < m; ++i) {
-      auto& ch = loops[static_cast<std::size_t>(i)];
-      if (m == 1) ch.l[q] = lk(0, 0);
-      else if (m != 2 || !channel_from_full_loop(lk, i, ch.l[q])) ch.l[q] = direct(ch, omega(k - offset));
+  constexpr int batch = detail::HessenbergResponse::max_batch;
+  Eigen::MatrixXcd lb[batch], ipl(m, m), tmp(m, m), f(m, m);
+  for (Eigen::Index k0 = 0; k0 < grid_l.size(); k0 += batch) {
+    const int count = static_cast<int>(std::min<Eigen::Index>(batch, grid_l.size() - k0));
+    full.checked_batch(grid_l.data() + k0, count, omega_max, lb);
+    for (int b = 0; b < count; ++b) {
+      const Eigen::Index k = k0 + b;
+      const Eigen::MatrixXcd& lk = lb[b];
+      ipl = lk;
+      ipl.diagonal().array() += 1.0;
+      tmp.noalias() = ltc * ipl;
+      f.noalias() = tmp * lt_invc;
+      const double s = smallest_singular_value(f);
+      if (s < out.min_return_difference) {
+        out.min_return_difference = s;
+        out.omega_at_min = grid_l(k);
+      }
+      if (k < offset) continue;
+      const auto q = static_cast<std::size_t>(k - offset);
+      for (Eigen::Index i = 0; i < m; ++i) {
+        auto& ch = loops[static_cast<std::size_t>(i)];
+        if (m == 1) ch.l[q] = lk(0, 0);
+        else if (m != 2 || !channel_from_full_loop(lk, i, ch.l[q])) ch.l[q] = direct(ch, omega(k - offset));
+      }
     }
   }
 
