@@ -13,7 +13,10 @@
 #include "walters/aero/vortex_lattice.hpp"
 
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
+#include <tuple>
 
 namespace walters::cli {
 
@@ -69,6 +72,27 @@ Schema planform_schema() {
   return s;
 }
 
+namespace {
+
+// The vortex lattice of one surface, remembered per process by its inputs: a sweep of one
+// surface's key solves only that surface's lattice again (the same numbers as a new solve).
+aero::VortexLatticeResult cached_vortex_lattice(double root_chord, double tip_chord, double semi_span, int panels) {
+  static std::mutex lock;
+  static std::map<std::tuple<double, double, double, int>, aero::VortexLatticeResult> memo;
+  const auto key = std::make_tuple(root_chord, tip_chord, semi_span, panels);
+  {
+    const std::lock_guard<std::mutex> hold(lock);
+    if (const auto hit = memo.find(key); hit != memo.end()) return hit->second;
+  }
+  auto result = aero::vortex_lattice(aero::unswept_quarter_chord_planform(root_chord, tip_chord, semi_span), panels, panels);
+  const std::lock_guard<std::mutex> hold(lock);
+  if (memo.size() >= 256) memo.clear(); // bounded
+  memo.emplace(key, result);
+  return result;
+}
+
+} // namespace
+
 Outcome run_planform(const Case& c) {
   Outcome o;
   const int stations = static_cast<int>(c.integer("lifting_line.stations"));
@@ -102,7 +126,7 @@ Outcome run_planform(const Case& c) {
     nlohmann::ordered_json flap;
     if (cf > 0.0) flap = rect ? aero::flap_effectiveness(cf / cr) : aero::strip_flap_effectiveness(cf, cr, taper);
     const double semi = half ? span : span / 2.0;
-    const auto vlm = aero::vortex_lattice(aero::unswept_quarter_chord_planform(cr, ct, semi), panels, panels);
+    const auto vlm = cached_vortex_lattice(cr, ct, semi, panels);
     nlohmann::ordered_json coeff = nlohmann::ordered_json::array();
     for (Eigen::Index i = 0; i < sol.coefficients.size(); ++i) coeff.push_back(sol.coefficients(i));
     surfaces.push_back({{"name", n},

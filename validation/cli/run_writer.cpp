@@ -9,6 +9,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 namespace fs = std::filesystem;
 
@@ -59,11 +61,31 @@ std::string slug(const std::string& s) {
   return out;
 }
 
-// Text for a gnuplot single-quoted string.
+// Text for a gnuplot single-quoted string (a control character, e.g. a newline in a swept
+// file name, would end the command: shown as a space).
 std::string gp_quote(const std::string& s) {
   std::string out;
-  for (const char ch : s) out += ch == '\'' ? std::string("''") : std::string(1, ch);
+  for (const char ch : s) {
+    if (ch == '\'') out += "''";
+    else out += std::iscntrl(static_cast<unsigned char>(ch)) ? ' ' : ch;
+  }
   return out;
+}
+
+// The unit a result name ends with (the part before a '.' of a per-model field): "area_m2" m2,
+// "lift_per_rad_N.strip" N/rad, "theta_end_rad" rad; "-" for none.
+std::string unit_of_name(const std::string& name) {
+  static const std::pair<const char*, const char*> suffixes[] = {
+      {"_per_rad_N", "N/rad"}, {"_per_rad", "1/rad"}, {"_ft2_s", "ft2/s"}, {"_ft_s", "ft/s"}, {"_m_s", "m/s"},
+      {"_rad_s", "rad/s"},     {"_ft2", "ft2"},       {"_m2", "m2"},       {"_ft", "ft"},     {"_m", "m"},
+      {"_rad", "rad"},         {"_deg", "deg"},       {"_hz", "Hz"},       {"_Hz", "Hz"},     {"_N", "N"},
+      {"_kg", "kg"},           {"_slug", "slug"},     {"_lbf", "lbf"},     {"_s", "s"}};
+  const std::string head = name.substr(0, name.find('.'));
+  for (const auto& [suffix, unit] : suffixes) {
+    const std::string_view sv(suffix);
+    if (head.size() > sv.size() && head.compare(head.size() - sv.size(), sv.size(), sv) == 0) return unit;
+  }
+  return "-";
 }
 
 std::string png_tail(const std::string& name) {
@@ -92,6 +114,11 @@ std::string plot_overlay(const std::vector<const Figure*>& figs, const std::vect
     for (std::size_t yi = 0; yi < f.y.size(); ++yi) {
       const int ycol = f.y[yi];
       if (std::find(figs[run]->y.begin(), figs[run]->y.end(), ycol) == figs[run]->y.end()) continue; // not drawn for this run
+      const auto& rows = figs[run]->rows;
+      if (std::none_of(rows.begin(), rows.end(), [&](const auto& r) {
+            return static_cast<std::size_t>(ycol) < r.size() && std::isfinite(r[static_cast<std::size_t>(ycol)]);
+          }))
+        continue; // no point of this run (e.g. no measured data at its aspect ratio): nothing to draw
       const int y = ycol + 2;
       const int x = (f.y_x.empty() ? f.x : f.y_x[yi]) + 2;
       body += std::string(first ? "" : ", ") + "data u " + std::to_string(x) + ":(($1==" + std::to_string(run + 1) +
@@ -121,10 +148,10 @@ std::vector<SummaryValue> summary_of(const Outcome& o) {
   if (!o.summary.empty()) return o.summary;
   std::vector<SummaryValue> s;
   for (const auto& [k, v] : o.result.items()) {
-    if (v.is_number()) s.push_back({k, "-", v.get<double>()});
+    if (v.is_number()) s.push_back({k, unit_of_name(k), v.get<double>()});
     if (v.is_object())
       for (const auto& [k2, v2] : v.items())
-        if (v2.is_number()) s.push_back({k + "." + k2, "-", v2.get<double>()});
+        if (v2.is_number()) s.push_back({k + "." + k2, unit_of_name(k + "." + k2), v2.get<double>()});
   }
   return s;
 }
@@ -311,22 +338,30 @@ void RunWriter::write_figures(std::vector<std::string>& warnings) {
       std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
       figs.push_back({"sweep_summary", "Summary quantities of every run against " + xlabel, "", cols, rows});
       figs.back().body = "set xlabel '" + gp_quote(xlabel) + "' noenhanced\nplot NaN notitle";
+      // One figure per unit, at most 8 curves each (the palette's eight line types, so no two
+      // curves look alike): sweep_UNIT, then sweep_UNIT_2, ... Markers only where they stay apart.
+      const std::string style = rows.size() <= 200 ? "lp pt 7 ps 0.4" : "l";
       for (const auto& u : units) {
-        Pending p{"sweep_" + slug(u == "-" ? "dimensionless" : u), "", "", cols, rows};
-        p.title = "Against " + xlabel + " (" + (u == "-" ? "dimensionless" : u) + ")";
-        p.body = "set xlabel '" + gp_quote(xlabel) + "' noenhanced\nset ylabel '" + gp_quote(u) +
-                 "' noenhanced\nset key outside right top font ',9' noenhanced\nplot ";
-        bool any = false;
-        for (std::size_t k = 0; k < summary_names_.size(); ++k) {
-          if (summary_units_[k] != u) continue;
-          if (std::none_of(rows.begin(), rows.end(), [&](const auto& row) { return std::isfinite(row[na + k]); }))
-            continue; // undefined in every run (e.g. the peak of an unstable open loop)
-          p.body += std::string(any ? ", " : "") + "data u 1:" + std::to_string(na + k + 1) + " w lp pt 7 ps 0.4 lw 1.5 t '" +
-                    gp_quote(summary_names_[k]) + "' noenhanced";
-          any = true;
+        std::vector<std::size_t> drawn;
+        for (std::size_t k = 0; k < summary_names_.size(); ++k)
+          if (summary_units_[k] == u &&
+              std::any_of(rows.begin(), rows.end(), [&](const auto& row) { return std::isfinite(row[na + k]); }))
+            drawn.push_back(k); // not those undefined in every run (e.g. the peak of an unstable open loop)
+        const std::size_t parts = (drawn.size() + representative_runs - 1) / representative_runs;
+        for (std::size_t part = 0; part < parts; ++part) {
+          const std::string unit_name = u == "-" ? "dimensionless" : u;
+          Pending p{"sweep_" + slug(unit_name) + (part ? "_" + std::to_string(part + 1) : ""), "", "", cols, rows};
+          p.title = "Against " + xlabel + " (" + unit_name + (parts > 1 ? ", " + std::to_string(part + 1) + " of " + std::to_string(parts) : "") + ")";
+          p.body = "set xlabel '" + gp_quote(xlabel) + "' noenhanced\nset ylabel '" + gp_quote(u) +
+                   "' noenhanced\nset key outside right top font ',9' noenhanced\nplot ";
+          for (std::size_t c = part * representative_runs; c < std::min(drawn.size(), (part + 1) * representative_runs); ++c) {
+            const std::size_t k = drawn[c];
+            p.body += std::string(c > part * representative_runs ? ", " : "") + "data u 1:" + std::to_string(na + k + 1) +
+                      " w " + style + " lw 1.5 lt " + std::to_string(c - part * representative_runs + 1) + " t '" +
+                      gp_quote(summary_names_[k]) + "' noenhanced";
+          }
+          figs.push_back(std::move(p));
         }
-        if (!any) continue; // nothing defined to draw in this unit
-        figs.push_back(std::move(p));
       }
     } else {
       // Heat maps over the grid (first key outer: one block per value of the first key).
