@@ -77,6 +77,15 @@ if(NOT EXISTS "${WALTERS_DOCS_GENERATED}/benchmark_care.md")
     "(needs python3-scipy) before the docs target.\n")
 endif()
 
+if(NOT EXISTS "${WALTERS_DOCS_GENERATED}/benchmark_sweep.md")
+  file(WRITE "${WALTERS_DOCS_GENERATED}/benchmark_sweep.md"
+    "# Sweep throughput of walters run {#benchmark_sweep}\n\nThis page holds the measurement of "
+    "`scripts/benchmark-sweep`, which times a sweep of the towed case through the `walters` command "
+    "and the benchmarks bench_cli_sweep and bench_lqr_margins. CI writes it before building the docs; "
+    "in another build, configure with `-DWALTERS_BUILD_BENCHMARKS=ON`, build, and run "
+    "`scripts/benchmark-sweep --build <build folder>` before the docs target.\n")
+endif()
+
 configure_file(Doxyfile.in "${WALTERS_DOCS_OUT}/Doxyfile" @ONLY)
 set(html "${WALTERS_DOCS_OUT}/html")
 # The accuracy figures of derivations/lqr.md: the CARE accuracy tests record what they reach

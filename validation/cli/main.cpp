@@ -42,8 +42,11 @@ const char* const sweep_text =
     "study's fields], \"sweep\": {\"key\": the first swept key, \"values\": its value in each run; for "
     "two keys also \"keys\": [both], \"run_values\": [[value of each key] per run]}}`. report.md then holds a "
     "summary across runs and the results of at most 8 representative runs; figures/ holds the summary "
-    "quantities against the swept key (`sweep_UNIT.svg`; two keys: a heat map per quantity, `sweep_map_NAME.svg`), "
-    "every run's summary quantities (`sweep_summary.csv`) and the curves of the representative runs.";
+    "quantities against the swept key (`sweep_UNIT.svg`, at most 8 curves each, more in `sweep_UNIT_2.svg`, ...; "
+    "two keys: a heat map per quantity, `sweep_map_NAME.svg`), every run's summary quantities (`sweep_summary.csv`) "
+    "and the curves of the representative runs; each SVG has a PNG beside it. The runs go in parallel on every core "
+    "(`--jobs N`: N threads); the throughput measured on the build machine is on the docs page benchmark_sweep "
+    "(written by scripts/benchmark-sweep).";
 
 const char* const out_text =
     "`--out` must be a new or empty folder, or one a previous `walters run` wrote (it holds `walters-manifest.txt`, "
