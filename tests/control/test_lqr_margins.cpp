@@ -52,6 +52,37 @@ BOOST_AUTO_TEST_CASE(random_designs_keep_the_guarantee) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(two_input_channels_match_their_single_loops) {
+  // Independent path: channel i of a two-input design is the single loop (A - b_j g_j, b_i, g_i)
+  // (Section 3.3.3 form, input j closed), whose margins lqr_margins() evaluates directly, while
+  // the two-input call takes l_i from the full loop, l_i = L_ii - L_ij L_ji / (1 + L_jj). The
+  // crossings are refined to machine precision on both paths: equal to 1e-9.
+  std::mt19937 gen(5);
+  int compared = 0;
+  for (int rep = 0; rep < 6; ++rep) {
+    auto p = care_test::random_problem(gen, 5, 2);
+    p.R = MatrixXd(p.R.diagonal().asDiagonal());
+    const auto d = ctl::lqr(p.A, p.B, p.Q, p.R);
+    const auto both = ctl::lqr_margins(p.A, p.B, d.G, p.R);
+    for (Eigen::Index i = 0; i < 2; ++i) {
+      const Eigen::Index j = 1 - i;
+      const MatrixXd ai = p.A - p.B.col(j) * d.G.row(j);
+      const auto one = ctl::lqr_margins(ai, p.B.col(i), d.G.row(i), p.R.block(i, i, 1, 1));
+      const auto& a = both.channels[static_cast<std::size_t>(i)];
+      const auto& b = one.channels[0];
+      BOOST_TEST(a.gain_lower == b.gain_lower, tt::tolerance(1e-9));
+      BOOST_TEST(std::isinf(a.gain_upper) == std::isinf(b.gain_upper));
+      if (std::isfinite(b.gain_upper)) BOOST_TEST(a.gain_upper == b.gain_upper, tt::tolerance(1e-9));
+      BOOST_TEST(std::isinf(a.phase_margin_deg) == std::isinf(b.phase_margin_deg));
+      if (std::isfinite(b.phase_margin_deg)) {
+        BOOST_TEST(a.phase_margin_deg == b.phase_margin_deg, tt::tolerance(1e-9));
+        ++compared;
+      }
+    }
+  }
+  BOOST_TEST(compared > 0); // some channel crosses the unit circle
+}
+
 BOOST_AUTO_TEST_CASE(a_non_optimal_gain_can_fail) {
   // Double integrator with a high-gain, poorly damped G = [100, 1] (not an LQR gain for any
   // Q >= 0, R = 1): l = (s + 100)/s^2 crosses |l| = 1 near w = 10 with phase margin ~ 5.7 deg.
