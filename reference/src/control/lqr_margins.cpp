@@ -24,9 +24,7 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // Smallest singular value of a 1x1 or 2x2 matrix in closed form (scaled by its largest entry:
 // sigma_max^2 = (|F|_F^2 + sqrt(|F|_F^4 - 4|det F|^2))/2, sigma_min = |det F|/sigma_max, both to
 // the absolute accuracy eps |F| of an SVD); an SVD (zgesdd) otherwise.
-double smallest_singular_value(const Eigen::MatrixXcd& f) {
-  if (f.rows() == 1 && f.cols() == 1) return std::abs(f(0, 0));
-  if (f.rows() != 2 || f.cols() != 2) return linalg::complex_singular_values(f)(f.rows() - 1);
+template <class Matrix> double smallest_singular_value_2x2(const Matrix& f) {
   const double scale = f.cwiseAbs().maxCoeff();
   if (!(scale > 0.0)) return 0.0;
   const Eigen::Matrix2cd g = f / scale;
@@ -34,6 +32,35 @@ double smallest_singular_value(const Eigen::MatrixXcd& f) {
   const double det = std::abs(g(0, 0) * g(1, 1) - g(0, 1) * g(1, 0));
   const double smax = std::sqrt(0.5 * (fro2 + std::sqrt(std::max(0.0, fro2 * fro2 - 4.0 * det * det))));
   return scale * det / smax;
+}
+
+double smallest_singular_value(const Eigen::MatrixXcd& f) {
+  if (f.rows() == 1 && f.cols() == 1) return std::abs(f(0, 0));
+  if (f.rows() != 2 || f.cols() != 2) return linalg::complex_singular_values(f)(f.rows() - 1);
+  return smallest_singular_value_2x2(f);
+}
+
+// sigma_min(L^T (I + L(j w)) L^-T) for one or two inputs (L^T upper triangular), the products
+// written out in the order of the general m x m evaluation (no temporaries per frequency).
+double small_return_difference(const Eigen::MatrixXd& lt, const Eigen::MatrixXd& lt_inv, const Eigen::MatrixXcd& l) {
+  if (l.rows() == 1) {
+    const cd one_plus = l(0, 0) + 1.0;
+    return std::abs(cd{(lt(0, 0) * one_plus.real()) * lt_inv(0, 0), (lt(0, 0) * one_plus.imag()) * lt_inv(0, 0)});
+  }
+  const auto scale = [](double r, cd z) { return cd{r * z.real(), r * z.imag()}; };
+  Eigen::Matrix2cd ipl = l;
+  ipl(0, 0) += 1.0;
+  ipl(1, 1) += 1.0;
+  Eigen::Matrix2cd t, f;
+  for (int j = 0; j < 2; ++j) { // t = L^T (I + L), L^T(1, 0) = 0
+    t(0, j) = scale(lt(0, 0), ipl(0, j)) + scale(lt(0, 1), ipl(1, j));
+    t(1, j) = scale(lt(1, 1), ipl(1, j));
+  }
+  for (int i = 0; i < 2; ++i) { // f = t L^-T, L^-T(1, 0) = 0
+    f(i, 0) = scale(lt_inv(0, 0), t(i, 0));
+    f(i, 1) = scale(lt_inv(0, 1), t(i, 0)) + scale(lt_inv(1, 1), t(i, 1));
+  }
+  return smallest_singular_value_2x2(f);
 }
 
 bool hurwitz_c(const Eigen::MatrixXcd& m) {
@@ -146,11 +173,13 @@ LqrMargins lqr_margins(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
     for (int b = 0; b < count; ++b) {
       const Eigen::Index k = k0 + b;
       const Eigen::MatrixXcd& lk = lb[b];
-      ipl = lk;
-      ipl.diagonal().array() += 1.0;
-      tmp.noalias() = ltc * ipl;
-      f.noalias() = tmp * lt_invc;
-      const double s = smallest_singular_value(f);
+      const double s = m <= 2 ? small_return_difference(lt, lt_inv, lk) : [&] {
+        ipl = lk;
+        ipl.diagonal().array() += 1.0;
+        tmp.noalias() = ltc * ipl;
+        f.noalias() = tmp * lt_invc;
+        return smallest_singular_value(f);
+      }();
       if (s < out.min_return_difference) {
         out.min_return_difference = s;
         out.omega_at_min = grid_l(k);
