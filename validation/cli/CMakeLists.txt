@@ -5,8 +5,8 @@ find_package(CLI11 2 REQUIRED)
 
 set(WALTERS_CASES_DIR "${PROJECT_SOURCE_DIR}/validation/cases") # also a definition of walters_audit_support
 find_package(Threads REQUIRED)
-add_library(walters_case STATIC case.cpp study.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp
-                                maglev_study.cpp output_folder.cpp sweep.cpp run_writer.cpp)
+add_library(walters_case STATIC case.cpp study.cpp lifting_surfaces.cpp maglev_aero.cpp planform_study.cpp ring_wing_study.cpp towed_study.cpp wake_study.cpp
+                                maglev_study.cpp ride_section.cpp output_folder.cpp sweep.cpp run_writer.cpp)
 target_include_directories(walters_case PUBLIC .)
 target_link_libraries(walters_case PUBLIC walters walters_audit_support tomlplusplus::tomlplusplus Threads::Threads)
 target_precompile_headers(walters_case REUSE_FROM walters_audit_support)
@@ -53,6 +53,19 @@ if(WALTERS_BUILD_TESTS)
                      "${PROJECT_BINARY_DIR}/ctest-audit/records")
     set_tests_properties(cli.case.${study}.matches_audit PROPERTIES LABELS cli
                          FIXTURES_REQUIRED "cli_case_${study};audit_records")
+  endforeach()
+
+  # the lattice of the shipped cases: the same lift arm and slope scale as the audit's
+  foreach(study towed maglev)
+    add_test(NAME cli.case.${study}.lattice.run
+             COMMAND walters_cli run "${WALTERS_CASES_DIR}/${study}.toml" --set aero.model=vortex-lattice --no-figures
+                     --out "${cli_work}/case-${study}-lattice")
+    set_tests_properties(cli.case.${study}.lattice.run PROPERTIES LABELS cli FIXTURES_SETUP cli_case_${study}_lattice)
+    add_test(NAME cli.case.${study}.lattice.matches_audit
+             COMMAND walters_cli_compare ${study}_lattice "${cli_work}/case-${study}-lattice/result.json"
+                     "${PROJECT_BINARY_DIR}/ctest-audit/records")
+    set_tests_properties(cli.case.${study}.lattice.matches_audit PROPERTIES LABELS cli
+                         FIXTURES_REQUIRED "cli_case_${study}_lattice;audit_records")
   endforeach()
 
   # walters_cli_test(NAME STATUS REGEX [BASE case FROM text TO text] [CASE file] [MODE run|check|help|none] [ARGS a|b] [WRITES])
@@ -128,6 +141,29 @@ if(WALTERS_BUILD_TESTS)
                    MODE check CASE ${WALTERS_CASES_DIR}/ring_wing.toml ARGS "--set|measured.file=\".\"")
   walters_cli_test(bad.points_too_many 1 "key 'gust_response.points' must be in \\[2, 1e\\+05\\], got 1e\\+08"
                    MODE check CASE ${towed} ARGS "--set|gust_response.points=100000000")
+  # aero.model and the lattices' panel counts (check validates as run does)
+  walters_cli_test(bad.aero_model_name 1 "key 'aero.model' must be one of \"empirical\", \"lifting-line\", \"vortex-lattice\", got \"vortex_lattice\""
+                   MODE check CASE ${towed} ARGS "--set|aero.model=vortex_lattice")
+  walters_cli_test(bad.ring_round_multiple 1 "key 'aero.ring_lattice.round' must be a multiple of 4 .*got 98"
+                   MODE check CASE ${towed} ARGS "--set|aero.ring_lattice.round=98")
+  walters_cli_test(bad.ring_panels_too_many 1 "key 'aero.ring_lattice.round' must give chordwise x round <= 2304 panels .*got 24 x 192 = 4608"
+                   MODE check CASE ${towed} ARGS "--set|aero.ring_lattice.round=192|--set|aero.ring_lattice.chordwise=24")
+  walters_cli_test(bad.vlm_panels 1 "key 'aero.vortex_lattice.chordwise' must be in \\[2, 32\\], got 40"
+                   MODE check CASE ${WALTERS_CASES_DIR}/maglev.toml ARGS "--set|aero.vortex_lattice.chordwise=40")
+  walters_cli_test(bad.surface_taper 1 "key 'aero.surfaces.FVS.tip_chord_ft' must be <= aero.surfaces.FVS.root_chord_ft = 10.2"
+                   MODE check CASE ${WALTERS_CASES_DIR}/maglev.toml ARGS "--set|aero.surfaces.FVS.tip_chord_ft=12")
+  walters_cli_test(good.towed_lattice 0 "valid case of study \"towed\"" MODE check CASE ${towed} ARGS "--set|aero.model=vortex-lattice")
+  walters_cli_test(good.maglev_lattice 0 "valid case of study \"maglev\"" MODE check CASE ${WALTERS_CASES_DIR}/maglev.toml
+                   ARGS "--set|aero.model=vortex-lattice")
+  # the disturbance sections: bounded inputs, cross-key rule, check as run
+  walters_cli_test(bad.turbulence_negative 1 "key 'turbulence.intensity_m_s' must be in \\[0, 30.48\\], got -1"
+                   MODE check CASE ${towed} ARGS "--set|turbulence.intensity_m_s=-1")
+  walters_cli_test(bad.roughness_cut_on 1 "maglev.toml:[0-9]+: key 'roughness.cut_on_per_m' must be in .0, 0.1., got 0"
+                   MODE check BASE ${WALTERS_CASES_DIR}/maglev.toml FROM "cut_on_per_m = 0.01" TO "cut_on_per_m = 0")
+  walters_cli_test(bad.sag_above_span 1 "key 'guideway.sag_ft' must be <= guideway.span_ft / 100 = 0.2 \\(a small deflection of the span\\), got 0.5"
+                   MODE check CASE ${WALTERS_CASES_DIR}/maglev.toml ARGS "--set|guideway.span_ft=20|--set|guideway.sag_ft=0.5")
+  walters_cli_test(bad.simulation_choice 1 "key 'ride.simulation' must be one of"
+                   MODE check CASE ${towed} ARGS "--set|ride.simulation=yes")
   walters_cli_test(bad.tow_arm_removed 1 "unknown key 'mass.tow_arm_c2_m'" MODE check CASE ${towed} ARGS "--set|mass.tow_arm_c2_m=0.1")
   # good runs
   walters_cli_test(good.check 0 "valid case of study \"towed\"" MODE check CASE ${towed})
@@ -162,6 +198,13 @@ if(WALTERS_BUILD_TESTS)
   walters_set_warnings(walters_cli_every_key)
   add_test(NAME cli.every_key_acts COMMAND walters_cli_every_key "${WALTERS_CASES_DIR}" "${cli_work}/every_key")
   set_tests_properties(cli.every_key_acts PROPERTIES LABELS cli)
+  # ride quality: result.json's RMS = the library's covariance analysis, the simulation within its
+  # sampling error, zero and doubled disturbances (linearity)
+  add_executable(walters_cli_ride tests/ride_matches_library.cpp)
+  target_link_libraries(walters_cli_ride PRIVATE walters_case)
+  walters_set_warnings(walters_cli_ride)
+  add_test(NAME cli.ride.matches_library COMMAND walters_cli_ride "${WALTERS_CASES_DIR}")
+  set_tests_properties(cli.ride.matches_library PROPERTIES LABELS cli)
 endif()
 
 walters_single_threaded_blas_tests()

@@ -3,7 +3,9 @@
 // linear model -> LQR with Bryson maxima -> gains, poles, track-step and frequency responses,
 // and the control-mixing table.
 
+#include "maglev_aero.hpp"
 #include "maglev_case.hpp"
+#include "ride_section.hpp"
 #include "study.hpp"
 
 #include "walters/control/bryson.hpp"
@@ -139,6 +141,7 @@ Schema maglev_schema() {
                           "length of the track-step response (at most 600 s: the RK4 step follows the fastest pole)"));
   s.keys.push_back(number("response.f_min_hz", "Hz", positive(), 0.01, "lowest frequency of |z/z_T|"));
   s.keys.push_back(number("response.f_max_hz", "Hz", positive(), 10.0, "highest frequency of |z/z_T|"));
+  for (auto& k : maglev_aero_keys()) s.keys.push_back(std::move(k));
   s.results = {
       {"state_order", "-", "[z, w, theta, q] or [z, w, theta, q, delta, nu]"},
       {"controls", "-", "[alpha_z, alpha_p] or [alpha_z, alpha_p, alpha_B]"},
@@ -162,6 +165,11 @@ Schema maglev_schema() {
       {"designs", "Hz", "flexible model only: lqr and robust (the output-feedback H-infinity design robust over f in [0.75, 2.5] Hz, sensors z, theta, q, q + nu: controller (A, B, C, D), uncertainty_channel_hinf_norm), each with stable_f_interval_Hz, the exact interval of f around design.bending_frequency_hz on which the loop is stable at the case's trim, [lower, upper] (null = unbounded; 0 = stable down to f = 0)"},
       {"track_step", "ft, rad", "peak |z - z_T| and the final z, theta (and delta) of the linear closed-loop step"},
       {"control_mixing", "-", "surface angles per control angle (6 x 5, Section 5.1.3)"},
+      {"aero_model", "-, 1/rad, ft^2",
+       "model, the lumped lift_slope_per_rad used, its scale on vehicle.lift_slope_per_rad, vortex_lattice_panels and "
+       "per surface (empty for empirical): name, area_ft2, aspect_ratio, CLa_eq3_1_per_rad, CLa_lifting_line_per_rad, "
+       "y0_over_s_lifting_line, CLa_vortex_lattice_per_rad, y_cp_over_s_vortex_lattice, x_cp_over_chord_vortex_lattice "
+       "(extrapolated) and CLa_vortex_lattice_finest_per_rad (the lattice at the case's panels)"},
   };
   s.cross_check = [](const Case& c) {
     std::vector<std::string> p;
@@ -172,8 +180,11 @@ Schema maglev_schema() {
       p.push_back(c.where("vehicle.cg_depth_ft") + " must be < vehicle.magnetic_height_ft = " +
                   num(c.num("vehicle.magnetic_height_ft")) + " (the centre of gravity above the track), got " +
                   num(c.num("vehicle.cg_depth_ft")));
+    for (auto& q : maglev_aero_checks(c)) p.push_back(std::move(q));
+    for (auto& q : ride_section::cross_check(c, ride_section::Vehicle::maglev)) p.push_back(std::move(q));
     return p;
   };
+  ride_section::add_to_schema(s, ride_section::Vehicle::maglev);
   return s;
 }
 
@@ -199,7 +210,8 @@ Outcome run_maglev(const Case& c) {
   p.wing_area = v.at("wing_area");
   p.wing_arm = v.at("wing_arm");
   p.roll_arm = v.at("roll_arm");
-  p.lift_slope = v.at("lift_slope");
+  const MaglevAero aero = maglev_aero(c, v.at("lift_slope"));
+  p.lift_slope = v.at("lift_slope") * aero.scale;
   p.body_side_area = v.at("body_side_area");
   p.body_lift_slope = v.at("body_lift_slope");
   p.body_arm = v.at("body_arm");
@@ -248,6 +260,7 @@ Outcome run_maglev(const Case& c) {
                                                     : std::vector<std::string>{"alpha_z", "alpha_p"};
   r["state_order"] = states;
   r["controls"] = controls;
+  std::vector<ride_section::Design> ride_designs{ride_section::state_feedback("lqr", lin.B, controls, lq.G)};
   r["trim"] = std::vector<double>(trim.data(), trim.data() + trim.size());
   r["A"] = rows_json(lin.A);
   r["B"] = rows_json(lin.B);
@@ -294,6 +307,7 @@ Outcome run_maglev(const Case& c) {
                                             rd::robust_choices::robust_target);
       const Eigen::MatrixXd cz = Eigen::MatrixXd::Identity(1, n);
       const auto loop = [&](double a) { return Eigen::MatrixXd(rd::closed(plant(a), cz, robust.design).A); };
+      ride_designs.push_back({"robust", lin.B, controls, robust.design.K, pl.Cs});
       designs["robust"] = {{"controller", {{"A", rows_json(robust.design.K.A)}, {"B", rows_json(robust.design.K.B)},
                                            {"C", rows_json(robust.design.K.C)}, {"D", rows_json(robust.design.K.D)}}},
                            {"sensors", {"z", "theta", "q", "q + nu"}},
@@ -354,6 +368,7 @@ Outcome run_maglev(const Case& c) {
 
   const Eigen::MatrixXd mix = mg::surface_from_control_matrix();
   r["control_mixing"] = rows_json(mix);
+  r["aero_model"] = aero.json;
 
   o.summary = {{"open_loop_max_real_part", "1/s", open.real().maxCoeff()},
                {"closed_loop_max_real_part", "1/s", poles.real().maxCoeff()},
@@ -365,6 +380,7 @@ Outcome run_maglev(const Case& c) {
     o.summary.push_back({"open_loop_" + m.name + "_damping", "-", m.damping});
   }
   std::string& md = o.report;
+  md += aero.markdown;
   md += "### Open-loop modes (no control)\n\n";
   md += open_loop_markdown(modes, flexible ? "heave (z, w), pitch (θ, q) and bending (δ, ν) subsystems"
                                            : "heave (z, w) and pitch (θ, q) subsystems", "");
@@ -380,6 +396,23 @@ Outcome run_maglev(const Case& c) {
         (flexible ? ", δ = " + num(x(4)) + " rad" : std::string()) + ".\n\n### Control mixing (surfaces per control, Section 5.1.3)\n\n" +
         markdown_matrix(mix, {"α1", "α2", "α3", "α4", "α5", "α6"}, {"α_z", "α_p", "α_y", "α_ya", "α_ro"}) +
         "\nFigures: `figures/track_step.csv|svg`, `figures/track_frequency_response.csv|svg`.\n";
+
+  // Ride quality under the disturbance sections: accelerations z'' - x q' at x = +station
+  // (front) and 0 (centre); the rear (x = -station) on the aft half, z'' - x (q' - nu').
+  const double ls = c.num("ride.station_ft");
+  ride_section::Plant rp{lin.A, lin.G, Eigen::MatrixXd::Zero(3, n), Eigen::MatrixXd::Zero(3, n), 0.3048, states, 0, 1, 0, 0, "z/z_T", ""};
+  const bool lateral_stable = std::all_of(lateral_modes.begin(), lateral_modes.end(), [](const auto& md) { return md.stable; });
+  rp.w_d_reason = std::string("the designs act on the longitudinal motion only; the lateral model (field lateral) has no design") +
+                  (lateral_stable ? "" : ", and its open loop is unstable, so it has no stationary lateral acceleration to weight");
+  rp.acc_rate.col(1).setOnes();
+  rp.acc_rate(0, 3) = -ls;
+  rp.acc_rate(2, 3) = ls;
+  if (flexible) rp.acc_rate(2, 5) = -ls;
+  ride_section::RideOutcome ride = ride_section::evaluate(c, ride_section::Vehicle::maglev, rp, ride_designs, p.speed);
+  r["ride"] = std::move(ride.json);
+  for (auto& fg : ride.figures) o.figures.push_back(std::move(fg));
+  for (auto& sv : ride.summary) o.summary.push_back(std::move(sv));
+  md += "\n" + ride.markdown;
   return o;
 }
 
