@@ -1,5 +1,6 @@
 // Cost of the LQR margins of the towed vehicle's designs at k = 2742 N m (walters run computes
 // both per run), on the default 4000-point grid, and of the frequency response they rest on.
+#include "towed_benchmark_vehicle.hpp"
 #include "walters/towed/modal_control.hpp"
 
 #include "walters/control/frequency_response.hpp"
@@ -10,14 +11,7 @@
 namespace {
 namespace tw = walters::towed;
 namespace ctl = walters::control;
-const tw::MassProperties body{50.0, 25.0, 3.2, 1.6, 0.0, 0.0, 0.51};
-const tw::RingWingGeometry geometry{0.32, 0.25, 0.76, 0.52, 0.40, 0.76};
-const tw::FlightCondition flight{1.0, 100.0, 1470.0, 0.02};
-
-tw::StateSpace model() {
-  const auto a = tw::stability_derivatives(geometry, flight, -0.6495);
-  return tw::towed_state_space(body, {100.0, 1470.0, a.D_v}, a.d, 2742.0);
-}
+using towed_benchmark::model;
 
 Eigen::MatrixXd weight(const tw::BrysonMaxima& w, int m) {
   Eigen::MatrixXd r = Eigen::MatrixXd::Zero(m, m);

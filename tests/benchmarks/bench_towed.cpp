@@ -1,5 +1,6 @@
 // Cost of the towed-vehicle pipeline: derivatives + state space, one LQR design, one gust
 // frequency response (500 points), and the numerical linearisation.
+#include "towed_benchmark_vehicle.hpp"
 #include "walters/towed/modal_control.hpp"
 
 #include "walters/control/frequency_response.hpp"
@@ -8,14 +9,10 @@
 
 namespace {
 namespace tw = walters::towed;
-const tw::MassProperties body{50.0, 25.0, 3.2, 1.6, 0.0, 0.0, 0.51};
-const tw::RingWingGeometry geometry{0.32, 0.25, 0.76, 0.52, 0.40, 0.76};
-const tw::FlightCondition flight{1.0, 100.0, 1470.0, 0.02};
-
-tw::StateSpace model() {
-  const auto a = tw::stability_derivatives(geometry, flight, -0.6495);
-  return tw::towed_state_space(body, {100.0, 1470.0, a.D_v}, a.d, 2742.0);
-}
+using towed_benchmark::body;
+using towed_benchmark::flight;
+using towed_benchmark::geometry;
+using towed_benchmark::model;
 
 void BM_towed_state_space(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(model());
