@@ -136,6 +136,10 @@ Schema maglev_schema() {
                         "whether the bending-mode surface control alpha_B is available (flexible model)"));
   s.keys.push_back(text("design.weight_bending", {"yes", "no"}, "yes",
                         "whether delta and nu enter the LQR state weight (flexible model)"));
+  s.keys.push_back(text("design.robust", {"yes", "no"}, "yes",
+                        "whether the robust output-feedback H-infinity design (result designs.robust, flexible model) is "
+                        "synthesised; about 40 ms of each run, so \"no\" makes long sweeps of a physical key several times "
+                        "faster (designs.robust then says why it is not available)"));
   s.keys.push_back(number("response.track_step_ft", "ft", any_finite(), 0.1, "height of the track step z_T"));
   s.keys.push_back(number("response.duration_s", "s", {0.0, 600.0, true, false}, 5.0,
                           "length of the track-step response (at most 600 s: the RK4 step follows the fastest pole)"));
@@ -294,6 +298,7 @@ Outcome run_maglev(const Case& c) {
     const auto lqr_loop = [&](double a) { return Eigen::MatrixXd(lin.A + (a - w2) * a1 - lin.B * lq.G); };
     designs["lqr"] = {{"stable_f_interval_Hz", walters::cli::stable_interval_json(lqr_loop, w2, 2.0 * w2, to_f)}};
     try {
+      if (c.text("design.robust") == "no") throw std::runtime_error("not synthesised: design.robust = \"no\"");
       rd::Plant pl = rd::maglev_plant(p, c.num("design.bending_frequency_hz"), surface);
       const auto plant = [&](double a) {
         rd::Plant shifted = pl;
