@@ -1,6 +1,7 @@
 #include "walters/aero/vortex_lattice.hpp"
 
 #include "../input_checks.hpp"
+#include "biot_savart.hpp"
 #include "walters/error.hpp"
 
 #include <cmath>
@@ -21,28 +22,8 @@ void check_planform(const TrapezoidalPlanform& p) {
   check::finite(vlm, "tip leading-edge offset", p.tip_leading_edge_offset);
 }
 
-// Velocity induced at p by a straight vortex segment a -> b of unit strength (Biot-Savart).
-Vec segment(const Vec& p, const Vec& a, const Vec& b) {
-  const Vec r1 = p - a, r2 = p - b, r0 = b - a;
-  const Vec cross = r1.cross(r2);
-  const double c2 = cross.squaredNorm();
-  if (c2 < 1e-20 * r0.squaredNorm() * r0.squaredNorm()) return Vec::Zero(); // on the line
-  return cross / (4.0 * std::numbers::pi * c2) * r0.dot(r1.normalized() - r2.normalized());
-}
-
-// Velocity induced at p by a semi-infinite unit vortex starting at a and running along +x.
-Vec trailing(const Vec& p, const Vec& a) {
-  const Vec e(1.0, 0.0, 0.0), r = p - a;
-  const Vec cross = e.cross(r);
-  const double c2 = cross.squaredNorm();
-  if (c2 < 1e-24 * (1.0 + r.squaredNorm())) return Vec::Zero();
-  return cross / (4.0 * std::numbers::pi * c2) * (1.0 + e.dot(r) / r.norm());
-}
-
-// Horseshoe: from +infinity to a, bound a -> b, b to +infinity (positive circulation lifts).
-double horseshoe_w(const Vec& p, const Vec& a, const Vec& b) {
-  return (segment(p, a, b) + trailing(p, b) - trailing(p, a)).z();
-}
+// Upward velocity of a horseshoe (positive circulation lifts).
+double horseshoe_w(const Vec& p, const Vec& a, const Vec& b) { return detail::horseshoe_velocity(p, a, b).z(); }
 
 } // namespace
 
