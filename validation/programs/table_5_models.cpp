@@ -8,11 +8,14 @@
 // pressure). Table 5.2: force and moment at 1 deg, simulation (lumped C_La scaled as the model
 // scales it) and surface (the model's slope; roll arm at the model's spanwise centre), as printed
 // (ledger table_5_2), corrected (table_5_2.cpp's primary reading), lifting line, lattice.
-// The box wing (APVS, ASVS, AHS) is modelled member by member, as Table 5.1 does.
+// The box wing (APVS, ASVS, AHS) is modelled member by member, as Table 5.1 does, and beside it
+// as one joined lattice (box_wing_lattice.hpp): its slopes against the members', Table 5.2's
+// ratios with them, and its convergence.
 // Ledger: validation/ledger/table_5_models.tsv. Pages: derivations/aero_models.md.
 
 #include "aero_model.hpp"
 #include "audit.hpp"
+#include "box_wing_lattice.hpp"
 #include "magneplane_surfaces.hpp"
 #include "maglev_slope_models.hpp"
 #include "towed_inputs.hpp"
@@ -73,6 +76,12 @@ int main(int argc, char** argv) {
   const slope_models::Scales sc = slope_models::maglev_slope_scales();
   const auto p51 = printed("table_5_1"), p51y = printed("table_5_1_lift_location"), p52 = printed("table_5_2");
 
+  // ============================================================ the joined box wing (box_wing_lattice.hpp)
+  std::map<int, cli::Planform> planform;
+  for (const auto& [n, pf] : slope_models::table_5_1_planforms()) planform[n] = pf;
+  const auto box_levels = box_lattice::all_levels(box_lattice::from_table_5_1(planform.at(4), planform.at(6)));
+  const box_lattice::Level box = box_lattice::extrapolated(box_levels.at(16), box_levels.at(8)),
+                           box_previous = box_lattice::extrapolated(box_levels.at(12), box_levels.at(6));
   // ============================================================ Table 5.1 under each model
   std::vector<std::vector<double>> t51;
   double worst_lattice = 0.0, worst_ll = 0.0;
@@ -81,16 +90,17 @@ int main(int argc, char** argv) {
     const cli::PlanformAero& a = sc.surface.at(n);
     t51.push_back({static_cast<double>(n), a.area, a.aspect_ratio, p51.at("T5.1/" + pf.name + "/CLa"), a.slope_eq3_1,
                    a.slope_lifting_line, a.slope_lattice, p51y.at("T5.1/" + pf.name + "/y0s"), a.y0_lifting_line, a.y_cp_lattice,
-                   a.x_cp_lattice});
+                   a.x_cp_lattice, n == 6 ? box.heave : n >= 4 ? box.side : no_value, n == 4 || n == 5 ? box.fin_centre : no_value});
     const double d = a.slope_lattice / a.slope_eq3_1 - 1.0;
     if (std::abs(d) > std::abs(worst_lattice)) worst_lattice = d, worst_note = pf.name;
     worst_ll = std::max(worst_ll, std::abs(a.slope_lifting_line / a.slope_lattice - 1.0));
   }
   audit.figure("table_5_1_models",
                "Table 5.1 under each aerodynamic model: C_La (1/rad) and the spanwise centre of the lift y0/s, printed, "
-               "corrected (Eq. (3.1); Eq. (3.9) centroid), lifting line (four stations) and vortex lattice",
+               "corrected (Eq. (3.1); Eq. (3.9) centroid), lifting line (four stations) and vortex lattice; the box wing (rows 4-6) "
+               "also as one joined lattice",
                {"n", "S (ft^2)", "AR", "C_La printed", "C_La Eq. (3.1)", "C_La lifting line", "C_La lattice", "y0/s printed",
-                "y0/s lifting line", "y_cp/s lattice", "x_cp/c lattice"},
+                "y0/s lifting line", "y_cp/s lattice", "x_cp/c lattice", "C_La joined box lattice", "y_cp/s joined box lattice"},
                t51,
                "set xlabel 'Table 5.1 row n'\nset ylabel 'C_{L{/Symbol a}} (1/rad)'\nset key bottom right\nset xrange [0.5:6.5]\n"
                "plot data u 1:4 w p pt 6 ps 2 t 'printed', '' u 1:5 w p pt 7 t 'Eq. (3.1)', '' u 1:6 w p pt 5 t 'lifting line', "
@@ -129,11 +139,23 @@ int main(int argc, char** argv) {
       worst_ratio[m][0] = std::max(worst_ratio[m][0], std::abs(lumped.force / real.force));
       worst_ratio[m][1] = std::max(worst_ratio[m][1], std::abs(lumped.moment / real.moment));
     }
+    // The joined box's surfaces (rows 4 and 6), beside the lattice's members alone.
+    if (n == 4 || n == 6) {
+      const mg::LumpedAeroModel sim{p.at("rho"), p.at("u0"), p.at("S_w"), p.at("l_w"), p.at("l_wr"), p.at("CLa_sim") * sc.scale[2]};
+      const auto real = mg::surface_contribution(sim.density, sim.speed, surface.at(n).area, n == 4 ? box.side : box.heave, l1,
+                                                 (n == 4 ? box.fin_centre : 0.0) * surface.at(n).span, roll_sign, alpha);
+      f.push_back(real.force);
+      mo.push_back(real.moment);
+    } else {
+      f.push_back(no_value);
+      mo.push_back(no_value);
+    }
     force_rows.push_back(f);
     moment_rows.push_back(mo);
   }
   const std::vector<std::string> cols52{"n", "simulation printed", "surface printed", "simulation corrected", "surface corrected",
-                                        "simulation lifting line", "surface lifting line", "simulation lattice", "surface lattice"};
+                                        "simulation lifting line", "surface lifting line", "simulation lattice", "surface lattice",
+                                        "surface joined box lattice"};
   const std::string plot52 = "set xlabel 'alpha_n'\nset key top left\nset xrange [0.5:6.5]\n"
                              "plot data u 1:3 w p pt 6 ps 2 t 'surface, printed', '' u 1:5 w p pt 7 t 'surface, corrected', "
                              "'' u 1:7 w p pt 5 t 'surface, lifting line', '' u 1:9 w p pt 9 ps 1.5 t 'surface, lattice', "
@@ -149,6 +171,99 @@ int main(int argc, char** argv) {
                      fmt(sc.scale[2]) + ", surface slopes and spanwise centres of the lattice); force " + fmt(worst_ratio[2][0]) +
                      ". Corrected (Eq. (3.1)): moment " + fmt(worst_ratio[0][1]) + ", force " + fmt(worst_ratio[0][0]) +
                      "; lifting line: moment " + fmt(worst_ratio[1][1]) + ", force " + fmt(worst_ratio[1][0]));
+
+  {
+    std::vector<std::vector<double>> rows;
+    for (int n : {4, 5, 6}) {
+      const bool fin = n != 6;
+      const double alone = fin ? box.side_alone : box.heave_alone, joined = fin ? box.side : box.heave;
+      rows.push_back({static_cast<double>(n), sc.surface.at(n).slope_eq3_1, sc.surface.at(n).slope_lattice, alone, joined,
+                      joined / alone, fin ? box.fin_centre_alone : no_value, fin ? box.fin_centre : no_value});
+    }
+    audit.figure("table_5_box_lattice",
+                 "The aft box wing as one joined lattice beside its members alone (Table 5.1): C_La (1/rad) of the fins "
+                 "(APVS, ASVS: side force, the body a reflection plane) and of the AHS (heave, the fins as end plates); "
+                 "lattices 16 x 16 per member extrapolated with 8 x 8",
+                 {"n", "C_La Eq. (3.1)", "C_La planar lattice (member)", "C_La member alone", "C_La joined box",
+                  "box / member alone", "z_cp/s member alone", "z_cp/s joined box"},
+                 rows,
+                 "set xlabel 'Table 5.1 row n'\nset ylabel 'C_{L{/Symbol a}} (1/rad)'\nset key bottom right\nset xrange [3.5:6.5]\n"
+                 "plot data u 1:2 w p pt 7 t 'Eq. (3.1)', '' u 1:4 w p pt 5 t 'member alone', '' u 1:5 w p pt 9 ps 1.5 t 'joined box'");
+  }
+  {
+    std::vector<std::vector<double>> rows;
+    for (int lv : box_lattice::levels) {
+      const auto& r = box_levels.at(lv);
+      const bool ext = lv >= 8;
+      const box_lattice::Level e = ext ? box_lattice::extrapolated(r, box_levels.at(lv / 2)) : r;
+      rows.push_back({static_cast<double>(lv), static_cast<double>(r.panels_heave), static_cast<double>(r.panels_side), r.heave,
+                      r.side, r.fin_centre, ext ? e.heave : no_value, ext ? e.side : no_value, ext ? e.fin_centre : no_value,
+                      ext ? e.heave_alone : no_value, ext ? e.side_alone : no_value});
+    }
+    audit.figure("aero_convergence_box",
+                 "Joined box-wing lattice against the panel count N x N per member: raw, and extrapolated from N and N/2 "
+                 "(N = 16 used)",
+                 {"N", "panels heave", "panels side", "AHS C_La raw", "fin C_La raw", "fin z_cp/s raw", "AHS C_La extrapolated",
+                  "fin C_La extrapolated", "fin z_cp/s extrapolated", "AHS alone extrapolated", "fin alone extrapolated"},
+                 rows,
+                 "set xlabel 'panels per member N x N'\nset ylabel 'C_{L{/Symbol a}} (1/rad)'\nset key bottom right\n"
+                 "plot data u 1:4 w lp t 'AHS raw', '' u 1:7 w lp t 'AHS extrapolated', '' u 1:5 w lp t 'fin raw', "
+                 "'' u 1:8 w lp t 'fin extrapolated'");
+  }
+  const double box_change = std::max({change(box_previous.heave, box.heave), change(box_previous.side, box.side),
+                                      change(box_previous.fin_centre, box.fin_centre)});
+  audit.finding("TM/convergence/box", box_change < 0.01, box_change, "walters::aero::nonplanar_lattice",
+                "largest relative change of the joined box's AHS slope, fin slope or fin centre of pressure (extrapolated) "
+                "between N = 12 (with 6) and N = 16 (with 8) per member; converged when under 1 %",
+                "the thesis has no lattice; the project states the panel count of every lattice it uses and shows it converged");
+  audit.unstated("TM/box/heave-ratio", box.heave / box.heave_alone, "walters::aero::nonplanar_lattice",
+                 "value: AHS slope in the joined box over the AHS alone (heave; the fins as end plates, no body): " + fmt(box.heave) +
+                     " against " + fmt(box.heave_alone) + " per rad (planar lattice of the member " + fmt(sc.surface.at(6).slope_lattice) +
+                     ", Eq. (3.1) " + fmt(sc.surface.at(6).slope_eq3_1) + "); " + std::to_string(box.panels_heave) +
+                     " panels, 16 x 16 per member extrapolated with 8 x 8");
+  audit.unstated("TM/box/side-ratio", box.side / box.side_alone, "walters::aero::nonplanar_lattice",
+                 "value: fin (APVS, ASVS) side slope in the joined box over the fin alone (the body a reflection plane, the "
+                 "AHS and its image joining the tips): " + fmt(box.side) + " against " + fmt(box.side_alone) +
+                     " per rad (planar lattice of the member " + fmt(sc.surface.at(4).slope_lattice) + ", Eq. (3.1) " +
+                     fmt(sc.surface.at(4).slope_eq3_1) + "); fin centre of pressure z_cp/s " + fmt(box.fin_centre) + " against " +
+                     fmt(box.fin_centre_alone) + "; " + std::to_string(box.panels_side) + " panels");
+  // Section 3.2.1: treating the members separately is conservative, each member's lift being
+  // underestimated without the end-plate effect. Holds when no member's slope falls in the box.
+  audit.claim("S3.2.1/claim/box-members-conservative", box.heave >= box.heave_alone && box.side >= box.side_alone,
+              std::min(box.heave / box.heave_alone, box.side / box.side_alone), "walters::aero::nonplanar_lattice",
+              "value: smallest ratio of a member's slope in the joined box to the member alone: AHS (heave) " +
+                  fmt(box.heave / box.heave_alone) + ", fins (side force, the body a reflection plane) " + fmt(box.side / box.side_alone) +
+                  "; without the body the fins' ratio is " + fmt(box.side_free / box.side_free_alone) +
+                  ". The AHS gains from the fins as end plates; the fins, " + fmt(planform.at(6).span) +
+                  " ft apart and side by side in the side-force case, lose");
+  {
+    // Table 5.2 with the joined box's slopes (rows 4 and 6) and the other rows' lattice slopes.
+    const mg::LumpedAeroModel sim{p.at("rho"), p.at("u0"), p.at("S_w"), p.at("l_w"), p.at("l_wr"), p.at("CLa_sim") * sc.scale[2]};
+    double worst_box[2]{};
+    for (int n : {1, 2, 3, 4, 6}) {
+      const int roll_sign = n == 2 ? 1 : n == 3 ? -1 : 0;
+      const double slope = n == 4 ? box.side : n == 6 ? box.heave : sc.surface.at(n).slope_lattice;
+      const double y0 = n == 4 ? box.fin_centre : sc.surface.at(n).y_cp_lattice;
+      const auto lumped = mg::lumped_surface_contribution(sim, n, alpha);
+      const auto real = mg::surface_contribution(sim.density, sim.speed, surface.at(n).area, slope, l1, y0 * surface.at(n).span,
+                                                 roll_sign, alpha);
+      worst_box[0] = std::max(worst_box[0], std::abs(lumped.force / real.force));
+      worst_box[1] = std::max(worst_box[1], std::abs(lumped.moment / real.moment));
+    }
+    // The lumped slope's scale (slope_models) were the box's slopes used: not wired into the studies.
+    std::vector<cli::PlanformAero> with_box;
+    for (const auto& [n, a] : sc.surface) {
+      with_box.push_back(a);
+      if (n >= 4) with_box.back().slope_lattice = n == 6 ? box.heave : box.side;
+    }
+    const double box_scale = cli::lumped_slope_scale(with_box, AeroModel::vortex_lattice);
+    audit.unstated("TM/T5.2/box-moment-ratio", worst_box[1], "walters::maglev::surface_contribution",
+                   "value: largest |simulation moment| / |surface moment| over the Table 5.2 rows with the lattice, the box wing's "
+                   "rows (4: fin, 6: AHS) from the joined box; force " + fmt(worst_box[0]) + "; members alone: moment " +
+                       fmt(worst_ratio[2][1]) + ", force " + fmt(worst_ratio[2][0]) +
+                       ". The simulation's lumped C_La keeps the members-alone scale " + fmt(sc.scale[2]) +
+                       "; with the joined box's slopes it would be " + fmt(box_scale) + " (not used by the vehicle studies)");
+  }
 
   // ============================================================ convergence: planforms
   // Raw lattices N x N per half wing; the value the studies use at N is the extrapolation from
