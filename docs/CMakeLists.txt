@@ -91,6 +91,11 @@ if(TARGET unit_control)
               $<TARGET_FILE:unit_control> --run_test=test_care,test_care_hard,test_care_properties
               --log_level=nothing --report_level=no)
 endif()
+if(TARGET unit_aero)
+  list(APPEND measure
+       COMMAND ${CMAKE_COMMAND} -E env "WALTERS_MEASUREMENTS=${measurements}" OPENBLAS_NUM_THREADS=1
+               $<TARGET_FILE:unit_aero> --run_test=test_nonplanar_lattice --log_level=nothing --report_level=no)
+endif()
 # The worked examples of the derivation pages (tests/examples): their printed output goes on the
 # pages (@example-output:NAME@).
 set(example_outputs "${WALTERS_DOCS_GENERATED}/examples")
@@ -133,6 +138,9 @@ if(TARGET coverage)
 endif()
 if(TARGET unit_control)
   add_dependencies(docs unit_control)
+endif()
+if(TARGET unit_aero)
+  add_dependencies(docs unit_aero)
 endif()
 if(TARGET walters_examples)
   add_dependencies(docs walters_examples)

@@ -3,6 +3,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "expect_error.hpp"
+#include "measurements.hpp"
 #include "walters/aero/nonplanar_lattice.hpp"
 #include "walters/aero/vortex_lattice.hpp"
 
@@ -25,6 +26,7 @@ aero::LatticeSurface half(const aero::TrapezoidalPlanform& p, const Vec& span_di
 }
 
 BOOST_AUTO_TEST_CASE(reproduces_the_planar_lattice) {
+  walters::test::MaxMeasurement gap("nonplanar_lattice/planar_gap");
   // Independent method: walters::aero::vortex_lattice (image horseshoes about the root), same
   // panelling; the two halves given explicitly here. Agreement to rounding.
   for (const aero::TrapezoidalPlanform p : {aero::TrapezoidalPlanform{11, 8.5, 10, 0.625}, aero::TrapezoidalPlanform{1, 1, 2.5, 2.5},
@@ -35,12 +37,14 @@ BOOST_AUTO_TEST_CASE(reproduces_the_planar_lattice) {
       const auto r = aero::nonplanar_lattice({half(p, Vec::UnitY(), 4, 8, s), half(p, -Vec::UnitY(), 4, 8, s)}, Vec(0, 0, 1));
       const double area = (p.root_chord + p.tip_chord) * p.semi_span; // both halves
       BOOST_TEST(r.force.z() / area == planar.lift_slope, tt::tolerance(1e-10));
+      gap.add(std::abs(r.force.z() / area / planar.lift_slope - 1.0));
       BOOST_TEST(std::abs(r.force.x()) + std::abs(r.force.y()) < 1e-12 * area);
       // Spanwise centre of the right half.
       BOOST_TEST(r.surface_centre[0].y() / p.semi_span == planar.spanwise_centre, tt::tolerance(1e-10));
       BOOST_TEST(r.panels == 64);
     }
   }
+  gap.record();
 }
 
 BOOST_AUTO_TEST_CASE(mirror_and_roll_symmetry) {
@@ -80,6 +84,7 @@ BOOST_AUTO_TEST_CASE(end_plates_raise_the_lift_slope) {
   const double b = 4.0, c = 1.0, ar = b / c;
   const double bare = end_plated(b, c, 0.0, 4).force.z() / (b * c);
   double previous = bare;
+  walters::test::MaxMeasurement hoerner_gap("nonplanar_lattice/hoerner_gap");
   const auto helmbold = [](double a) { return 2 * pi * a / (2 + std::sqrt(a * a + 4)); };
   for (double h : {0.4, 0.8, 1.6}) {
     const double slope = end_plated(b, c, h, 4).force.z() / (b * c);
@@ -87,9 +92,11 @@ BOOST_AUTO_TEST_CASE(end_plates_raise_the_lift_slope) {
     BOOST_TEST(slope < 2 * pi);
     const double hoerner = helmbold(ar * (1 + 1.9 * h / b)) / helmbold(ar);
     BOOST_TEST(std::abs(slope / bare / hoerner - 1.0) < 0.05, "ratio " << slope / bare << " Hoerner " << hoerner);
-    BOOST_TEST_MESSAGE("h/b " << h / b << " slope " << slope << " bare " << bare << " ratio " << slope / bare << " Hoerner " << hoerner);
+    hoerner_gap.add(std::abs(slope / bare / hoerner - 1.0));
+    walters::test::record_measurement("nonplanar_lattice/end_plate_ratio_h" + std::to_string(static_cast<int>(10 * h)), slope / bare);
     previous = slope;
   }
+  hoerner_gap.record();
   // The plates carry no vertical force (vertical panels: their Kutta-Joukowski force is lateral)
   // and, symmetric about the wing, no net side force (their loading is antisymmetric in z).
   const auto r = end_plated(b, c, 0.8, 4);
@@ -106,7 +113,7 @@ BOOST_AUTO_TEST_CASE(converges_with_panel_count) {
   for (int n : {2, 4, 8}) s.push_back(end_plated(4.0, 1.0, 0.8, n).force.z());
   const double d1 = std::abs(s[1] - s[0]), d2 = std::abs(s[2] - s[1]);
   BOOST_TEST(d2 < 0.6 * d1, "changes " << d1 << " " << d2);
-  BOOST_TEST_MESSAGE("conv " << s[0] << " " << s[1] << " " << s[2]);
+  walters::test::record_measurement("nonplanar_lattice/extrapolation_gap", std::abs((2 * s[2] - s[1]) / (2 * s[1] - s[0]) - 1.0));
   BOOST_TEST(std::abs((2 * s[2] - s[1]) / (2 * s[1] - s[0]) - 1.0) < 0.005);
 }
 

@@ -6,6 +6,7 @@
 #include "walters/aero/lift_curve_slope.hpp"
 #include "walters/aero/lifting_line.hpp"
 #include "walters/aero/monoplane.hpp"
+#include "walters/aero/nonplanar_lattice.hpp"
 #include "walters/aero/planform.hpp"
 #include "walters/aero/rectangular_lifting_line.hpp"
 #include "walters/aero/vortex_lattice.hpp"
@@ -87,6 +88,9 @@ inline Table aero_table() {
       {"walters::aero::vortex_lattice", "VLM", {"chordwise panel count", "got 0"}, [] { (void)ae::vortex_lattice({1.0, 0.5, 2.0, 0.0}, 0, 4); }},
       {"walters::aero::vortex_lattice", "VLM", {"semi-span s", "got nan"}, [=] { (void)ae::vortex_lattice({1.0, 0.5, nan, 0.0}, 2, 4); }},
       {"walters::aero::vortex_lattice", "VLM", {"tip leading-edge offset", "got inf"}, [=] { (void)ae::vortex_lattice({1.0, 0.5, 2.0, inf}, 2, 4); }},
+      {"walters::aero::nonplanar_lattice", "non-planar VLM", {"surfaces[0].tip_chord", "got -1"}, [] { (void)ae::nonplanar_lattice({{Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 1, 0), 1.0, -1.0, 2, 2}}, Eigen::Vector3d(0, 0, 1)); }},
+      {"walters::aero::nonplanar_lattice", "non-planar VLM", {"surfaces[0].root_leading_edge", "got nan"}, [=] { (void)ae::nonplanar_lattice({{Eigen::Vector3d(nan, 0, 0), Eigen::Vector3d(0, 1, 0), 1.0, 1.0, 2, 2}}, Eigen::Vector3d(0, 0, 1)); }},
+      {"walters::aero::nonplanar_lattice", "non-planar VLM", {"onset", "got inf"}, [=] { (void)ae::nonplanar_lattice({{Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 1, 0), 1.0, 1.0, 2, 2}}, Eigen::Vector3d(0, inf, 1)); }},
   };
   const auto fuzz_solution = [](Fuzz& f) {
     auto s = ae::rectangular_wing_coefficients(6.0, 0.1);
@@ -138,6 +142,10 @@ inline Table aero_table() {
          const ae::TrapezoidalPlanform p{f.d(1.0), f.d(0.5), f.d(2.0), f.d(0.2)};
          const auto v = ae::vortex_lattice(p, std::min(f.i(2), 3), std::min(f.i(4), 6), f.choose(2) == 0 ? ae::SpanwiseSpacing::cosine : ae::SpanwiseSpacing::uniform);
          r(v.lift_slope), r(v.spanwise_centre), r(v.chordwise_centre), r(v.aspect_ratio), r(v.strip_y), r(v.strip_loading); }, 20},
+      {"walters::aero::nonplanar_lattice", [](Fuzz& f, Result& r) {
+         const ae::LatticeSurface s{Eigen::Vector3d(f.d(0.0), f.d(0.0), f.d(0.0)), Eigen::Vector3d(f.d(0.2), f.d(2.0), f.d(0.5)), f.d(1.0), f.d(0.5), std::min(f.i(2), 3), std::min(f.i(4), 6)};
+         const auto v = ae::nonplanar_lattice({s}, Eigen::Vector3d(f.d(0.0), f.d(0.0), f.d(1.0)));
+         r(v.force), r(v.moment), r(v.circulation), r(v.surface_centre); }, 20},
   };
   return t;
 }

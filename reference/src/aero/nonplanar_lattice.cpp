@@ -135,8 +135,12 @@ NonplanarLatticeResult nonplanar_lattice(const std::vector<LatticeSurface>& surf
     const bool loaded = std::abs(weight[i]) > 1e-12 * (1.0 + force[i].norm());
     out.surface_centre.push_back(loaded ? Vec(first[i] / weight[i]) : Vec(centroid[i] / count[i]));
   }
-  walters::detail::finite_result_entries(npvlm, "force", out.force);
-  walters::detail::finite_result_entries(npvlm, "moment", out.moment);
+  walters::detail::finite_result_entries(npvlm, "force (the geometry overflows)", out.force);
+  walters::detail::finite_result_entries(npvlm, "moment (the geometry overflows)", out.moment);
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    walters::detail::finite_result_entries(npvlm, "surface force (the geometry overflows)", out.surface_force[i]);
+    walters::detail::finite_result_entries(npvlm, "centre of pressure (the geometry overflows)", out.surface_centre[i]);
+  }
   return out;
 }
 
