@@ -45,16 +45,28 @@ inline Geometry from_table_5_1(const walters::cli::Planform& fin, const walters:
   return {fin.root_chord, fin.tip_chord, fin.span, ahs.root_chord, ahs.span};
 }
 
+/// The members at N x N panels: a fin at y from its root on the body's centre line (z = 0) to
+/// height h (negative: its image), the AHS at height z.
+struct Members {
+  Geometry g;
+  int n;
+  [[nodiscard]] double x_tip() const { return (g.fin_root_chord - g.fin_tip_chord) / 4.0; }
+  [[nodiscard]] walters::aero::LatticeSurface fin(double y, double h) const {
+    return {Vec(0, y, 0), Vec(x_tip(), y, h), g.fin_root_chord, g.fin_tip_chord, n, n, walters::aero::StripSpacing::cosine_at_both_ends};
+  }
+  [[nodiscard]] walters::aero::LatticeSurface ahs(double z) const {
+    const double x = x_tip() + (g.fin_tip_chord - g.ahs_chord) / 4.0; // quarter chords aligned
+    return {Vec(x, -g.ahs_span / 2.0, z), Vec(x, g.ahs_span / 2.0, z), g.ahs_chord, g.ahs_chord, n, n,
+            walters::aero::StripSpacing::cosine_at_both_ends};
+  }
+};
+
 inline Level level(const Geometry& g, int n) {
   namespace ae = walters::aero;
-  const auto both = ae::StripSpacing::cosine_at_both_ends;
-  const double ly = g.ahs_span / 2.0, lz = g.fin_span, x_tip = (g.fin_root_chord - g.fin_tip_chord) / 4.0;
-  const double x_ahs = x_tip + (g.fin_tip_chord - g.ahs_chord) / 4.0; // quarter chords aligned
-  // A fin at y from its root on the body's centre line (z = 0) to height h (negative: image).
-  const auto fin = [&](double y, double h) {
-    return ae::LatticeSurface{Vec(0, y, 0), Vec(x_tip, y, h), g.fin_root_chord, g.fin_tip_chord, n, n, both};
-  };
-  const auto ahs = [&](double z) { return ae::LatticeSurface{Vec(x_ahs, -ly, z), Vec(x_ahs, ly, z), g.ahs_chord, g.ahs_chord, n, n, both}; };
+  const Members m{g, n};
+  const auto fin = [&](double y, double h) { return m.fin(y, h); };
+  const auto ahs = [&](double z) { return m.ahs(z); };
+  const double ly = g.ahs_span / 2.0, lz = g.fin_span;
   const double s_ahs = g.ahs_chord * g.ahs_span, s_fin = 0.5 * (g.fin_root_chord + g.fin_tip_chord) * g.fin_span;
   Level out;
   out.n = n;
@@ -73,6 +85,27 @@ inline Level level(const Geometry& g, int n) {
   out.side_free = ae::nonplanar_lattice({fin(ly, lz), fin(-ly, lz), ahs(lz)}, Vec(0, 1, 0)).surface_force[0].y() / s_fin;
   out.side_free_alone = ae::nonplanar_lattice({fin(ly, lz)}, Vec(0, 1, 0)).force.y() / s_fin;
   return out;
+}
+
+/// The side case taken apart (fin slope over the fin alone, with the body as a wall): the two
+/// fins without the AHS, and one fin with the AHS; extrapolated from N and N/2.
+struct SideParts {
+  double pair_ratio{}, end_plate_ratio{};
+};
+inline SideParts side_parts(const Geometry& g, int n) {
+  namespace ae = walters::aero;
+  const double ly = g.ahs_span / 2.0, lz = g.fin_span;
+  const auto ratios = [&](int count) {
+    const Members m{g, count};
+    const auto fin = [&](double y, double h) { return m.fin(y, h); };
+    const auto ahs = [&](double z) { return m.ahs(z); };
+    const auto first = [](const ae::NonplanarLatticeResult& r) { return r.surface_force[0].y() + r.surface_force[1].y(); };
+    const double alone = first(ae::nonplanar_lattice({fin(ly, lz), fin(ly, -lz)}, Vec(0, 1, 0)));
+    return SideParts{first(ae::nonplanar_lattice({fin(ly, lz), fin(ly, -lz), fin(-ly, lz), fin(-ly, -lz)}, Vec(0, 1, 0))) / alone,
+                     first(ae::nonplanar_lattice({fin(ly, lz), fin(ly, -lz), ahs(lz), ahs(-lz)}, Vec(0, 1, 0))) / alone};
+  };
+  const SideParts fine = ratios(n), coarse = ratios(n / 2);
+  return {2.0 * fine.pair_ratio - coarse.pair_ratio, 2.0 * fine.end_plate_ratio - coarse.end_plate_ratio};
 }
 
 inline Level extrapolated(const Level& fine, const Level& coarse) {

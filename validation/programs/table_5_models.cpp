@@ -229,13 +229,15 @@ int main(int argc, char** argv) {
                      fmt(box.fin_centre_alone) + "; " + std::to_string(box.panels_side) + " panels");
   // Section 3.2.1: treating the members separately is conservative, each member's lift being
   // underestimated without the end-plate effect. Holds when no member's slope falls in the box.
+  const box_lattice::SideParts parts = box_lattice::side_parts(box_lattice::from_table_5_1(planform.at(4), planform.at(6)), 8);
   audit.claim("S3.2.1/claim/box-members-conservative", box.heave >= box.heave_alone && box.side >= box.side_alone,
               std::min(box.heave / box.heave_alone, box.side / box.side_alone), "walters::aero::nonplanar_lattice",
               "value: smallest ratio of a member's slope in the joined box to the member alone: AHS (heave) " +
                   fmt(box.heave / box.heave_alone) + ", fins (side force, the body a reflection plane) " + fmt(box.side / box.side_alone) +
                   "; without the body the fins' ratio is " + fmt(box.side_free / box.side_free_alone) +
                   ". The AHS gains from the fins as end plates; the fins, " + fmt(planform.at(6).span) +
-                  " ft apart and side by side in the side-force case, lose");
+                  " ft apart side by side, lose: the two fins without the AHS give " + fmt(parts.pair_ratio) +
+                  ", one fin with the AHS " + fmt(parts.end_plate_ratio) + " (8 x 8 per member, extrapolated with 4 x 4)");
   {
     // Table 5.2 with the joined box's slopes (rows 4 and 6) and the other rows' lattice slopes.
     const mg::LumpedAeroModel sim{p.at("rho"), p.at("u0"), p.at("S_w"), p.at("l_w"), p.at("l_wr"), p.at("CLa_sim") * sc.scale[2]};
