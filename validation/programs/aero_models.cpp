@@ -12,6 +12,7 @@
 
 #include "aero_model.hpp"
 #include "audit.hpp"
+#include "box_wing_lattice.hpp"
 #include "maglev_inputs.hpp"
 #include "maglev_slope_models.hpp"
 #include "section_6_2_designs.hpp"
@@ -378,6 +379,15 @@ int main(int argc, char** argv) {
     anote += models[static_cast<std::size_t>(m)] + ": largest simulation/surface force ratio " + fmt(c[0]) + ", moment ratio " + fmt(c[1]) +
              ", largest downwash/surface moment ratio " + fmt(d, 3) + "; ";
   }
+  // The same aerodynamic conclusions with the box wing's members from the joined box lattice
+  // (box_wing_lattice.hpp: AHS in heave with the fins as end plates, fins in side force with the
+  // body as a wall), the other surfaces' lattice slopes kept; the lumped slope's scale from them.
+  const slope_models::Scales box_sc = box_lattice::with_joined_box(sc, box_lattice::chosen());
+  const auto box_c = conservatism(box_sc, 2);
+  const double box_d = largest_downwash_ratio(box_sc, 2);
+  double box_ll = 0.0;
+  for (const auto& [n, a] : box_sc.surface_slope) box_ll = std::max(box_ll, std::abs(a[1] / a[2] - 1.0));
+  const bool box_conservative = box_c[0] <= 1.0 && box_c[1] <= 1.0, box_negligible = box_d < 0.10, box_ll_unsuited = box_ll > 0.10;
   // C5.2.1/state-space: the printed A and B follow from the geometry under the thesis's ring
   // model; with lattice slopes the entries move (largest relative change over the entries above
   // 1e-9 of the largest, against the printed three significant figures: 0.5 %).
@@ -432,6 +442,35 @@ int main(int argc, char** argv) {
                       " / " + (h[2] ? "holds" : "fails"),
                   "Section 6.2 recommends a lifting-surface analysis; the thesis does not give its results, so the project re-judges "
                   "each conclusion of the register with the lattice slopes");
+  }
+  {
+    int box_changed = 0;
+    std::string bnote;
+    for (const auto& [id, v] : std::vector<std::pair<std::string, bool>>{{"C5.1.1/simulation-conservative", box_conservative},
+                                                                          {"C6.1/aerodynamics-adequate", box_conservative},
+                                                                          {"C5.1.2/downwash-negligible", box_negligible},
+                                                                          {"C5.2.2/fore-wing-downwash", box_negligible},
+                                                                          {"C6.2/lifting-line-low-aspect-ratio", box_ll_unsuited}}) {
+      const bool members = maglev_verdict.at(id)[2] != 0.0;
+      box_changed += v != members;
+      bnote += id + ": " + (members ? "holds" : "fails") + " -> " + (v ? "holds" : "fails") + "; ";
+    }
+    const auto bracket = std::minmax({scale[0], scale[1], scale[2]});
+    bool vehicle_agree = true; // the Magneplane's vehicle conclusions: the same verdict under every model
+    for (const auto& [id, h] : maglev_verdict)
+      if (id.rfind("C5.1.3/", 0) == 0 || id == "C6.1/maglev-modal-control-effective" || id == "C6.1/other-tests-positive")
+        vehicle_agree = vehicle_agree && h[0] == h[1] && h[1] == h[2];
+    const bool bracketed = box_sc.scale[2] >= bracket.first && box_sc.scale[2] <= bracket.second;
+    audit.finding("A/lattice-box/aero-conclusions-unchanged", box_changed == 0, box_changed, "walters::aero::nonplanar_lattice",
+                  "number of the register's aerodynamic conclusions whose lattice verdict changes when the box wing's members take the "
+                  "joined box lattice's slopes (members alone -> joined box): " + bnote + "largest simulation/surface force ratio " +
+                      fmt(box_c[0]) + ", moment " + fmt(box_c[1]) + ", downwash/surface moment " + fmt(box_d, 3) +
+                      ", lifting-line departure " + fmt(100.0 * box_ll, 3) + " %. The vehicle conclusions are not re-judged with the "
+                      "box: its lumped-slope scale " + fmt(box_sc.scale[2]) + " lies " + (bracketed ? "within" : "outside") +
+                      " the range of the three models' scales (" + fmt(bracket.first) + " to " + fmt(bracket.second) +
+                      "), under which their verdicts " + (vehicle_agree ? "agree" : "differ"),
+                  "Section 3.2.1 neglects the interference of the box wing's members; the project solves the joined box and re-judges "
+                  "the conclusions that take the surfaces' slopes directly");
   }
   audit.figure("conclusions_lattice",
                "The conclusions of the register (in its order, 1 to " + std::to_string(reg.size()) +

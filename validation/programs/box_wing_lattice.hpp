@@ -16,6 +16,7 @@
 // extrapolated to zero panel size from N and N/2 (the studies' first-order rule).
 
 #include "lifting_surfaces.hpp"
+#include "maglev_slope_models.hpp"
 
 #include "walters/aero/nonplanar_lattice.hpp"
 
@@ -127,6 +128,31 @@ inline const std::vector<int> levels{4, 6, 8, 12, 16};
 inline std::map<int, Level> all_levels(const Geometry& g) {
   std::map<int, Level> out;
   for (int n : levels) out[n] = level(g, n);
+  return out;
+}
+
+/// The value used: N = 16 extrapolated with N = 8, for the Table 5.1 box (rows 4 and 6).
+inline Level chosen() {
+  std::map<int, walters::cli::Planform> pf;
+  for (const auto& [n, p] : slope_models::table_5_1_planforms()) pf[n] = p;
+  const Geometry g = from_table_5_1(pf.at(4), pf.at(6));
+  return extrapolated(level(g, 16), level(g, 8));
+}
+
+/// The lattice's Scales with the box wing's members (Table 5.1 rows 4, 5, 6) from the joined box:
+/// slopes, the fins' spanwise centre, and the lumped slope's scale recomputed from them.
+inline slope_models::Scales with_joined_box(const slope_models::Scales& sc, const Level& box) {
+  slope_models::Scales out = sc;
+  std::vector<walters::cli::PlanformAero> all;
+  for (auto& [n, a] : out.surface) {
+    if (n >= 4) {
+      a.slope_lattice = n == 6 ? box.heave : box.side;
+      if (n < 6) a.y_cp_lattice = box.fin_centre;
+    }
+    out.surface_slope[n][2] = a.slope_lattice;
+    all.push_back(a);
+  }
+  out.scale[2] = walters::cli::lumped_slope_scale(all, walters::cli::AeroModel::vortex_lattice);
   return out;
 }
 

@@ -252,13 +252,9 @@ int main(int argc, char** argv) {
       worst_box[0] = std::max(worst_box[0], std::abs(lumped.force / real.force));
       worst_box[1] = std::max(worst_box[1], std::abs(lumped.moment / real.moment));
     }
-    // The lumped slope's scale (slope_models) were the box's slopes used: not wired into the studies.
-    std::vector<cli::PlanformAero> with_box;
-    for (const auto& [n, a] : sc.surface) {
-      with_box.push_back(a);
-      if (n >= 4) with_box.back().slope_lattice = n == 6 ? box.heave : box.side;
-    }
-    const double box_scale = cli::lumped_slope_scale(with_box, AeroModel::vortex_lattice);
+    // The lumped slope's scale were the box's slopes used (aero_models.cpp re-judges the
+    // aerodynamic conclusions with it; the vehicle studies keep the members').
+    const double box_scale = box_lattice::with_joined_box(sc, box).scale[2];
     audit.unstated("TM/T5.2/box-moment-ratio", worst_box[1], "walters::maglev::surface_contribution",
                    "value: largest |simulation moment| / |surface moment| over the Table 5.2 rows with the lattice, the box wing's "
                    "rows (4: fin, 6: AHS) from the joined box; force " + fmt(worst_box[0]) + "; members alone: moment " +
