@@ -32,7 +32,7 @@ struct LatticeSurface {
   double tip_chord{};                ///< \f$c_t \ge 0\f$, along +x
   int chordwise{1};                  ///< panels along the chord, 1 ... 64
   int spanwise{1};                   ///< strips along the span, 1 ... 256
-  StripSpacing spacing{StripSpacing::cosine_at_both_ends};
+  StripSpacing spacing{StripSpacing::cosine_at_both_ends}; ///< strip spacing along the span
 };
 
 /// Solution for one onset flow. Forces are divided by the dynamic pressure q and the onset is
@@ -48,8 +48,8 @@ struct NonplanarLatticeResult {
 };
 
 /// Solves the lattice of the surfaces for the onset velocity (the perturbation of the free
-/// stream \f$V\hat{\mathbf x}\f$, divided by V: \f$(0,0,\alpha)\f$ for an incidence α, \f$(0,-\beta,0)\f$
-/// for a sideslip β from +y). Forces by Kutta–Joukowski on the bound segments in the free stream,
+/// stream \f$V\hat{\mathbf x}\f$, divided by V: \f$(0,0,\alpha)\f$ for an incidence α, \f$(0,v/V,0)\f$
+/// for a side wind v along +y). Forces by Kutta–Joukowski on the bound segments in the free stream,
 /// \f$\mathbf F_j/q = 2\Gamma_j/V\,\hat{\mathbf x}\times\mathbf l_j\f$. The influence matrix is
 /// solved by Eigen::PartialPivLU. Beyond the thesis (no thesis equation).
 ///
