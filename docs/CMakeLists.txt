@@ -88,7 +88,8 @@ endif()
 
 configure_file(Doxyfile.in "${WALTERS_DOCS_OUT}/Doxyfile" @ONLY)
 set(html "${WALTERS_DOCS_OUT}/html")
-# The accuracy figures of derivations/lqr.md: the CARE accuracy tests record what they reach
+# The accuracy figures of derivations/lqr.md and nonplanar_lattice.md: the CARE and non-planar
+# lattice tests record what they reach
 # (tests/support/measurements.hpp) into measurements.tsv, which scripts/docs-pages reads.
 set(measurements "${WALTERS_DOCS_GENERATED}/measurements.tsv")
 set(measure "")

@@ -13,6 +13,7 @@
 #include "walters/aero/monoplane.hpp"
 #include "walters/aero/planform.hpp"
 #include "walters/aero/rectangular_lifting_line.hpp"
+#include "walters/aero/nonplanar_lattice.hpp"
 #include "walters/aero/vortex_lattice.hpp"
 #include "walters/annular/lifting_line.hpp"
 #include "walters/control/bryson.hpp"
@@ -191,6 +192,17 @@ BOOST_AUTO_TEST_CASE(ride_total_value) {
 BOOST_AUTO_TEST_CASE(aero_models_apvs_ratio) {
   const auto r = aero::vortex_lattice(aero::unswept_quarter_chord_planform(11.0, 8.5, 10.0), 8, 16);
   check_answer("aero_models_apvs_ratio", {r.lift_slope / aero::lift_curve_slope(r.aspect_ratio)});
+}
+
+// ---- derivations/nonplanar_lattice.md
+BOOST_AUTO_TEST_CASE(nonplanar_lattice_square_end_plates) {
+  using Vec = Eigen::Vector3d;
+  const auto both = aero::StripSpacing::cosine_at_both_ends;
+  std::vector<aero::LatticeSurface> s{{Vec(0, -0.5, 0), Vec(0, 0.5, 0), 1.0, 1.0, 4, 8, both}};
+  const double bare = aero::nonplanar_lattice(s, Vec(0, 0, 1)).force.z();
+  for (double y : {-0.5, 0.5}) s.push_back({Vec(0, y, -0.5), Vec(0, y, 0.5), 1.0, 1.0, 4, 8, both});
+  const double plated = aero::nonplanar_lattice(s, Vec(0, 0, 1)).force.z();
+  check_answer("nonplanar_lattice_square_end_plates", {bare, plated});
 }
 
 // ---- every derivation page
