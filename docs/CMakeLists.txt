@@ -88,7 +88,8 @@ endif()
 
 configure_file(Doxyfile.in "${WALTERS_DOCS_OUT}/Doxyfile" @ONLY)
 set(html "${WALTERS_DOCS_OUT}/html")
-# The accuracy figures of derivations/lqr.md: the CARE accuracy tests record what they reach
+# The accuracy figures of derivations/lqr.md and nonplanar_lattice.md: the CARE and non-planar
+# lattice tests record what they reach
 # (tests/support/measurements.hpp) into measurements.tsv, which scripts/docs-pages reads.
 set(measurements "${WALTERS_DOCS_GENERATED}/measurements.tsv")
 set(measure "")
@@ -99,6 +100,11 @@ if(TARGET unit_control)
       COMMAND ${CMAKE_COMMAND} -E env "WALTERS_MEASUREMENTS=${measurements}" OPENBLAS_NUM_THREADS=1
               $<TARGET_FILE:unit_control> --run_test=test_care,test_care_hard,test_care_properties
               --log_level=nothing --report_level=no)
+endif()
+if(TARGET unit_aero)
+  list(APPEND measure
+       COMMAND ${CMAKE_COMMAND} -E env "WALTERS_MEASUREMENTS=${measurements}" OPENBLAS_NUM_THREADS=1
+               $<TARGET_FILE:unit_aero> --run_test=test_nonplanar_lattice --log_level=nothing --report_level=no)
 endif()
 # The worked examples of the derivation pages (tests/examples): their printed output goes on the
 # pages (@example-output:NAME@).
@@ -142,6 +148,9 @@ if(TARGET coverage)
 endif()
 if(TARGET unit_control)
   add_dependencies(docs unit_control)
+endif()
+if(TARGET unit_aero)
+  add_dependencies(docs unit_aero)
 endif()
 if(TARGET walters_examples)
   add_dependencies(docs walters_examples)
