@@ -565,7 +565,9 @@ std::string key_reference_markdown(const Schema* only) {
   std::string md;
   auto cell = [](std::string s) {
     std::string out;
-    for (char ch : s) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    // A '|' inside a cell becomes U+2223 (the same bar): Doxygen 1.9.4 splits a table cell at an
+    // escaped \| as well, and prints a numeric character reference as text.
+    for (char ch : s) out += ch == '|' ? std::string("\u2223") : std::string(1, ch);
     return out;
   };
   for (const auto& s : schemas()) {

@@ -40,6 +40,9 @@ std::string fmt(double v, int digits = 4) {
   return walters::audit::format_number(v, digits);
 }
 
+// The frequency at which an interval's end crosses the imaginary axis; an unbounded end has none.
+std::string axis_frequency(double w) { return std::isfinite(w) ? fmt(w) + " rad/s" : std::string("none (unbounded end)"); }
+
 // The closed-loop state matrix of one design as a function of the parameter.
 using LoopMatrix = std::function<MatrixXd(double)>;
 
@@ -293,8 +296,8 @@ void report(walters::audit::Session& audit, const Vehicle& v, const std::vector<
     audit.finding("S6.2/" + v.key + "/" + v.parameter + "-interval/" + name, holds, o.lower,
                   "walters::control::affine_stability_interval",
                   o.name + " made at " + v.parameter + " = " + fmt(v.design_point) + " " + v.unit + ": stable interval " + ends +
-                      ", an eigenvalue on the axis at the ends at " + fmt(o.affine.lower_frequency) + " and " +
-                      fmt(o.affine.upper_frequency) + " rad/s (0: through s = 0; nan: unbounded). Closed-loop matrix affine in " +
+                      ", an eigenvalue on the axis at the ends at " + axis_frequency(o.affine.lower_frequency) + " and " +
+                      axis_frequency(o.affine.upper_frequency) + " (0 rad/s: through s = 0). Closed-loop matrix affine in " +
                       v.affine_name + " to " + fmt(o.nonaffinity, 2) + " (relative, at the design point); pencil ends in " +
                       v.affine_name + " (" + fmt(o.affine.lower, 7) + ", " + fmt(o.affine.upper, 7) +
                       "), moved by the bisection on the plant family by at most " + fmt(shift, 2) + " (relative; allowed " +
