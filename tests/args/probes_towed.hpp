@@ -3,6 +3,7 @@
 #include "arg_probes.hpp"
 
 #include "walters/towed/derivatives.hpp"
+#include "towed_printed_derivatives.hpp"
 #include "walters/towed/equations_of_motion.hpp"
 #include "walters/towed/modal_control.hpp"
 #include "walters/towed/open_loop_modes.hpp"
@@ -13,20 +14,13 @@ namespace walters::args {
 
 /// The towed vehicle of Section 5.2.1 with the printed derivatives (times m or B).
 struct TowedCase {
-  walters::towed::MassProperties body{50.0, 25.0, 3.2, 1.6, 0.0, 0.0, 0.51};
-  walters::towed::SteadyFlight flight{100.0, 1470.0, 168.0};
+  walters::towed::MassProperties body = towed_printed_body;
+  walters::towed::SteadyFlight flight = towed_printed_flight;
   walters::towed::RingWingGeometry geometry{0.32, 0.25, 0.76, 0.52, 0.40, 0.76};
   walters::towed::FlightCondition condition{1.0, 100.0, 1470.0, 0.02};
   walters::towed::Cable cable{1000.0, 0.2};
-  walters::towed::StabilityDerivatives d;
+  walters::towed::StabilityDerivatives d = towed_printed_derivatives();
   double k = 2742.0;
-  TowedCase() {
-    const double m = 50.0, B = 3.2;
-    d.X_u = -0.84 * m; d.X_w = -0.32 * m; d.Z_u = -0.58 * m; d.Z_w = -3.6 * m; d.Z_delta = 260 * m;
-    d.M_w = -19.2 * B; d.M_q = -32.5 * B; d.M_delta = 3100 * B; d.M_nu = 23.6 * B; d.M_eta = 676 * B;
-    d.M_xi = 329 * B; d.M_Aw = -31.0 * B; d.M_Aq = -23.6 * B; d.M_Adelta = 3100 * B;
-    d.M_Anu = 23.6 * B; d.M_Axi = -329 * B;
-  }
 };
 
 inline Table towed_table() {

@@ -4,6 +4,7 @@
 #include "walters/towed/open_loop_modes.hpp"
 #include "walters/towed/towed_state_space.hpp"
 #include "walters/error.hpp"
+#include "towed_printed_derivatives.hpp"
 
 #include <cmath>
 #include <set>
@@ -15,16 +16,9 @@ namespace tw = walters::towed;
 namespace tt = boost::test_tools;
 
 namespace {
-// The model of Section 5.2.1 with the printed derivatives (times m or B), k as printed.
+// The model of Section 5.2.1 with the printed derivatives, k as given.
 Eigen::MatrixXd thesis_a(double k) {
-  const tw::MassProperties body{50.0, 25.0, 3.2, 1.6, 0.0, 0.0, 0.51};
-  const double m = 50.0, B = 3.2;
-  tw::StabilityDerivatives d;
-  d.X_u = -0.84 * m; d.X_w = -0.32 * m; d.Z_u = -0.58 * m; d.Z_w = -3.6 * m; d.Z_delta = 260 * m;
-  d.M_w = -19.2 * B; d.M_q = -32.5 * B; d.M_delta = 3100 * B; d.M_nu = 23.6 * B; d.M_eta = 676 * B;
-  d.M_xi = 329 * B; d.M_Aw = -31.0 * B; d.M_Aq = -23.6 * B; d.M_Adelta = 3100 * B;
-  d.M_Anu = 23.6 * B; d.M_Axi = -329 * B;
-  return tw::towed_state_space(body, {100.0, 1470.0, 168.0}, d, k).A;
+  return tw::towed_state_space(towed_printed_body, towed_printed_flight, towed_printed_derivatives(), k).A;
 }
 } // namespace
 

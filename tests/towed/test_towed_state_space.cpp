@@ -3,6 +3,7 @@
 
 #include "expect_error.hpp"
 #include "walters/towed/spring_stiffness.hpp"
+#include "towed_printed_derivatives.hpp"
 #include "walters/towed/towed_state_space.hpp"
 
 #include <cmath>
@@ -13,19 +14,9 @@ namespace tw = walters::towed;
 namespace tt = boost::test_tools;
 
 namespace {
-const tw::MassProperties body{50.0, 25.0, 3.2, 1.6, 0.0, 0.0, 0.51};
-const tw::SteadyFlight flight{100.0, 1470.0, 168.0};
-
-// The derivatives printed in Section 5.2.1 (times m or B), used here only as a test input.
-tw::StabilityDerivatives printed() {
-  const double m = 50.0, B = 3.2;
-  tw::StabilityDerivatives d;
-  d.X_u = -0.84 * m; d.X_w = -0.32 * m; d.Z_u = -0.58 * m; d.Z_w = -3.6 * m; d.Z_delta = 260 * m;
-  d.M_w = -19.2 * B; d.M_q = -32.5 * B; d.M_delta = 3100 * B; d.M_nu = 23.6 * B; d.M_eta = 676 * B;
-  d.M_xi = 329 * B; d.M_Aw = -31.0 * B; d.M_Aq = -23.6 * B; d.M_Adelta = 3100 * B;
-  d.M_Anu = 23.6 * B; d.M_Axi = -329 * B;
-  return d;
-}
+const tw::MassProperties body = towed_printed_body;
+const tw::SteadyFlight flight = towed_printed_flight;
+tw::StabilityDerivatives printed() { return towed_printed_derivatives(); }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(assembly_reproduces_hand_values) {
