@@ -1,6 +1,7 @@
 #include "walters/maglev/ride_comfort.hpp"
 
 #include "walters/error.hpp"
+#include "walters/ride/covariance.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -23,21 +24,6 @@ control::StateSpace biquad(double b2, double b1, double b0, double a1, double a0
   return s;
 }
 
-// g2 after g1.
-control::StateSpace series(const control::StateSpace& g1, const control::StateSpace& g2) {
-  const Eigen::Index n1 = g1.A.rows(), n2 = g2.A.rows();
-  control::StateSpace s;
-  s.A = Eigen::MatrixXd::Zero(n1 + n2, n1 + n2);
-  s.A.topLeftCorner(n1, n1) = g1.A;
-  s.A.bottomLeftCorner(n2, n1) = g2.B * g1.C;
-  s.A.bottomRightCorner(n2, n2) = g2.A;
-  s.B.resize(n1 + n2, 1);
-  s.B << g1.B, g2.B * g1.D;
-  s.C.resize(1, n1 + n2);
-  s.C << g2.D * g1.C, g2.C;
-  s.D = g2.D * g1.D;
-  return s;
-}
 } // namespace
 
 std::complex<double> iso2631_wd(double f_hz) {
@@ -64,7 +50,7 @@ control::StateSpace iso2631_wd_filter() {
   const auto hl = biquad(0.0, 0.0, w2 * w2, w2 / q12, w2 * w2);
   const auto hh = biquad(1.0, 0.0, 0.0, w1 / q12, w1 * w1);
   const auto ht = biquad(0.0, w4 * w4 / w3, w4 * w4, w4 / q4, w4 * w4);
-  return series(series(hl, hh), ht);
+  return ride::cascade(ride::cascade(hl, hh), ht);
 }
 
 std::complex<double> iso2631_wk(double f_hz) {
@@ -96,7 +82,7 @@ control::StateSpace iso2631_wk_filter() {
   const auto hh = biquad(1.0, 0.0, 0.0, w1 / q12, w1 * w1);
   const auto ht = biquad(0.0, w4 * w4 / w3, w4 * w4, w4 / q4, w4 * w4);
   const auto hs = biquad(1.0, w5 / q5, w5 * w5, w6 / q6, w6 * w6);
-  return series(series(series(hl, hh), ht), hs);
+  return ride::cascade(ride::cascade(ride::cascade(hl, hh), ht), hs);
 }
 
 } // namespace walters::maglev
